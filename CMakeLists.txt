@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(HybridActuatorStudio VERSION 0.1.0 LANGUAGES C CXX)
+
+# Hybrid Actuator Studio: the pneumatic-electric ankle of Matsubara et al. (2011),
+# its ILQG planner, and the tools around it. One library target per folder:
+#   model/  the plant (MJCF actuator callbacks, analytic reference model)
+#   engine/ the optimal-control engine (ILQG, cost, dynamics back-ends)
+#   plot/   PNG figures of trajectories (Fig. 3, Fig. 4 style)
+#   app/    the command line on top of them
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HAS_TSAN "Build with ThreadSanitizer" OFF)
+option(HAS_BUILD_TESTS "Build the tests" ON)
+option(HAS_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# Warnings are errors in the project's own code; third-party headers come in as SYSTEM.
+set(HAS_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+if(HAS_TSAN)
+  add_compile_options(-fsanitize=thread -g -O1)
+  add_link_options(-fsanitize=thread)
+endif()
+
+# Debian's mujocoConfig.cmake names a qhull include directory that no package
+# installs, which CMake rejects; use the library and headers directly instead.
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+add_library(mujoco::mujoco SHARED IMPORTED)
+set_target_properties(mujoco::mujoco PROPERTIES
+  IMPORTED_LOCATION "${MUJOCO_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${MUJOCO_INCLUDE_DIR}")
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+set(HAS_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+add_subdirectory(model)
+#add_subdirectory(engine)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt) # TEMP until plot lands
+  add_subdirectory(plot)
+endif()
+#add_subdirectory(app)
+
+if(HAS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HAS_BUILD_BENCHMARKS AND NOT HAS_TSAN)
+  #add_subdirectory(bench)
+endif()

@@ -1,0 +1,38 @@
+#include "model/muscle.h"
+
+#include <cmath>
+
+namespace has {
+
+double string_margin(const PlantParameters& p, double pressure, double length) {
+  return p.L0 * p.keps * pressure - length;
+}
+
+SlackFlag slack_flag(SlackLaw law, double width, double margin) {
+  if (law == SlackLaw::kHard) return {margin >= 0.0 ? 1.0 : 0.0, 0.0};
+  // Logistic written to stay finite for any margin (no exp overflow).
+  const double z = margin / width;
+  const double h = z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z));
+  return {h, h * (1.0 - h) / width};
+}
+
+MuscleCurve muscle_curve(const PlantParameters& p, double pressure) {
+  const double contraction = 1.0 - p.keps * pressure;  // 1 - eps
+  const double force =
+      p.alpha * contraction * contraction * pressure + p.beta * pressure + p.gamma;
+  // d/dP [alpha (1 - kP)^2 P] = alpha (1 - kP)(1 - 3kP)
+  const double slope = p.alpha * contraction * (1.0 - 3.0 * p.keps * pressure) + p.beta;
+  return {force, slope};
+}
+
+MuscleForce muscle_force(const PlantParameters& p, double pressure, double length) {
+  const MuscleCurve curve = muscle_curve(p, pressure);
+  const SlackFlag flag =
+      slack_flag(p.slack, p.slack_width, string_margin(p, pressure, length));
+  const double dmargin_dP = p.L0 * p.keps;
+  return {flag.h * curve.force,
+          flag.h * curve.dforce_dP + curve.force * flag.dh_dmargin * dmargin_dP,
+          -curve.force * flag.dh_dmargin, flag.h};
+}
+
+}  // namespace has

@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per layer; each registers its cases with ctest.
+function(has_add_test name)
+  add_executable(${name} ${ARGN})
+  target_compile_options(${name} PRIVATE ${HAS_WARNINGS})
+  target_compile_definitions(${name} PRIVATE HAS_ASSET_DIR="${HAS_ASSET_DIR}"
+                                             HAS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(model)

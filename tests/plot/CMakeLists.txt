@@ -1,0 +1,14 @@
+# test_plot: behaviour of has::plot::write_png (image size, colours where
+# expected, shaded bands, validation errors, atomic writes).
+find_package(GTest REQUIRED)
+find_package(PNG REQUIRED)
+
+add_executable(test_plot test_figure.cpp)
+target_link_libraries(test_plot PRIVATE has_plot GTest::gtest_main PNG::PNG)
+target_compile_options(test_plot PRIVATE ${HAS_WARNINGS})
+
+include(GoogleTest)
+# Each test writes into its own directory under the build tree.
+gtest_discover_tests(test_plot
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES ENVIRONMENT "HAS_PLOT_TEST_DIR=${CMAKE_CURRENT_BINARY_DIR}/out")
