@@ -41,7 +41,7 @@ find_package(CLI11 REQUIRED)
 set(HAS_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(model)
-#add_subdirectory(engine)
+add_subdirectory(engine)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt) # TEMP until plot lands
   add_subdirectory(plot)
 endif()

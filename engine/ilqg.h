@@ -1,0 +1,73 @@
+// ILQG (Todorov and Li 2005; paper Sec. III-B, eqs. 11 to 18) with the control limits
+// of control-limited DDP (Tassa, Mansard and Todorov 2014): each iteration linearises
+// the dynamics along the current trajectory, runs a backward Riccati pass whose
+// feedforward term solves a box QP (feedback rows of clamped controls are zero), and
+// a forward pass with a backtracking line search on the true cost. The backward pass
+// is regularised in the Levenberg-Marquardt manner of Tassa, Erez and Todorov 2012
+// (V_xx + mu I), with mu raised when a pass fails and lowered after a success.
+#pragma once
+
+#include <atomic>
+#include <string_view>
+#include <vector>
+
+#include "engine/dynamics_model.h"
+#include "engine/problem.h"
+#include "engine/trajectory.h"
+
+namespace has {
+
+struct IlqgOptions {
+  int max_iterations = 300;
+  double cost_tolerance = 1e-9;      // stop when the relative cost decrease is below this
+  double gradient_tolerance = 1e-7;  // stop when the feedforward step (relative to u) is below this
+  double mu_initial = 1e-6;
+  double mu_min = 1e-8;
+  double mu_max = 1e10;
+  double mu_factor = 1.6;
+  double armijo = 1e-4;              // accept a step that gains this fraction of the predicted decrease
+  int line_search_steps = 12;        // alpha = 1, 1/2, ..., 2^-11
+  const std::atomic<bool>* cancel = nullptr;  // a set flag stops the solve at the next iteration
+};
+
+enum class IlqgTermination {
+  kCostConverged,         // relative cost decrease below cost_tolerance
+  kGradientConverged,     // the optimal feedforward step vanished
+  kNoDescent,             // no step decreased the cost even at mu_max: a (possibly non-smooth) local minimum
+  kMaxIterations,
+  kCancelled,
+  kNonFiniteStart,        // the initial rollout diverged
+};
+std::string_view to_string(IlqgTermination reason);
+bool is_converged(IlqgTermination reason);
+
+// Wall time per phase, summed over the solve.
+struct IlqgTiming {
+  double rollout_ms = 0.0;      // the initial rollout
+  double derivatives_ms = 0.0;  // A_k, B_k along the trajectory
+  double backward_ms = 0.0;
+  double line_search_ms = 0.0;  // forward passes
+};
+
+struct IlqgResult {
+  Trajectory plan;                    // final trajectory with the gains of a backward pass at it
+  double cost = 0.0;
+  std::vector<double> cost_history;   // cost of the initial rollout, then of each accepted iteration
+  int iterations = 0;                 // backward passes that led to a line search
+  IlqgTermination termination = IlqgTermination::kMaxIterations;
+  double solve_ms = 0.0;
+  double mu = 0.0;                    // the regularisation when it stopped
+  double feedforward_norm = 0.0;      // the last relative feedforward step
+  IlqgTiming timing;
+};
+
+// Solves from the given initial control sequence (horizon entries; projected into the
+// problem's effective box first). The dynamics model is used, not copied.
+IlqgResult solve_ilqg(DynamicsModel& dynamics, const OptimalControlProblem& problem,
+                      const std::vector<Control>& initial_controls, const IlqgOptions& options = {});
+
+// Rolls a control sequence out from x0 (no feedback); returns N + 1 states.
+std::vector<State> rollout(DynamicsModel& dynamics, const State& x0,
+                           const std::vector<Control>& controls);
+
+}  // namespace has

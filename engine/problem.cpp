@@ -1,0 +1,15 @@
+#include "engine/problem.h"
+
+namespace has {
+
+ControlBounds OptimalControlProblem::effective_bounds() const {
+  ControlBounds box = bounds;
+  for (int k = 0; k < kControlDim; ++k) {
+    if (control_enabled(actuators, k)) continue;
+    box.lower[k] = 0.0;
+    box.upper[k] = 0.0;
+  }
+  return box;
+}
+
+}  // namespace has

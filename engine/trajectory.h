@@ -1,0 +1,24 @@
+// A planned trajectory and the affine policy around it (paper eqs. 16 to 18):
+//   u_k = clamp(controls[k] + gains[k] (x - states[k]))
+#pragma once
+
+#include <vector>
+
+#include "model/plant_types.h"
+
+namespace has {
+
+using FeedbackGain = Eigen::Matrix<double, kControlDim, kStateDim>;
+
+struct Trajectory {
+  std::vector<State> states;         // N + 1 states, states[0] = x0
+  std::vector<Control> controls;     // N controls
+  std::vector<FeedbackGain> gains;   // N feedback gains L_k (zero rows for clamped controls)
+
+  int horizon() const { return static_cast<int>(controls.size()); }
+};
+
+// The policy's control at step k for the actual state x, inside the box.
+Control policy_control(const Trajectory& plan, int k, const State& x, const ControlBounds& box);
+
+}  // namespace has
