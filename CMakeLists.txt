@@ -5,6 +5,7 @@ project(HybridActuatorStudio VERSION 0.1.0 LANGUAGES C CXX)
 # its ILQG planner, and the tools around it. One library target per folder:
 #   model/  the plant (MJCF actuator callbacks, analytic reference model)
 #   engine/ the optimal-control engine (ILQG, cost, dynamics back-ends)
+#   scenario/ the scenario file (the task: start, target, weights, horizon, options)
 #   plot/   PNG figures of trajectories (Fig. 3, Fig. 4 style)
 #   app/    the command line on top of them
 
@@ -42,15 +43,14 @@ set(HAS_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(model)
 add_subdirectory(engine)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt) # TEMP until plot lands
-  add_subdirectory(plot)
-endif()
-#add_subdirectory(app)
+add_subdirectory(scenario)
+add_subdirectory(plot)
+add_subdirectory(app)
 
 if(HAS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 if(HAS_BUILD_BENCHMARKS AND NOT HAS_TSAN)
-  #add_subdirectory(bench)
+  add_subdirectory(bench)
 endif()

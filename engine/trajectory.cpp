@@ -7,4 +7,13 @@ Control policy_control(const Trajectory& plan, int k, const State& x, const Cont
   return u.cwiseMax(box.lower).cwiseMin(box.upper);
 }
 
+ControlTotals control_totals(const std::vector<Control>& controls) {
+  ControlTotals totals;
+  for (const Control& u : controls) {
+    totals.Um += u[kMotor] * u[kMotor];
+    totals.Ua += u[kValve1] * u[kValve1] + u[kValve2] * u[kValve2];
+  }
+  return totals;
+}
+
 }  // namespace has

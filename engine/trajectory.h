@@ -18,6 +18,13 @@ struct Trajectory {
   int horizon() const { return static_cast<int>(controls.size()); }
 };
 
+// The paper's Table III totals: Um = sum_k vm_k^2, Ua = sum_k (vv1_k^2 + vv2_k^2).
+struct ControlTotals {
+  double Um = 0.0;
+  double Ua = 0.0;
+};
+ControlTotals control_totals(const std::vector<Control>& controls);
+
 // The policy's control at step k for the actual state x, inside the box.
 Control policy_control(const Trajectory& plan, int k, const State& x, const ControlBounds& box);
 

@@ -144,12 +144,14 @@ struct Box {
   double left, top, right, bottom;
 };
 
+double shorter_side(const Box& b) { return std::min(b.right - b.left, b.bottom - b.top); }
+
 double text_unit(const Figure& fig) {
   return std::min(fig.width, fig.height) * kUnitsPerMinSide;
 }
 
 double title_band(const Figure& fig) {
-  return text_unit(fig) * (fig.title.empty() ? 0.5 : 3.2);
+  return text_unit(fig) * (fig.title.empty() ? 0.5 : 3.6);
 }
 
 Box cell_box(const Figure& fig, std::size_t index) {
@@ -161,15 +163,25 @@ Box cell_box(const Figure& fig, std::size_t index) {
   return {c * w, band + r * h, (c + 1) * w, band + (r + 1) * h};
 }
 
+// Margins around the axes frame, in text units. Fixed rather than measured
+// from the tick labels so that stacked panels line up; y tick labels up to
+// about six characters ("-0.025") fit.
+constexpr double kTickRoom = 4.4;    // y tick labels, left of the frame
+constexpr double kYLabelAt = 5.3;    // centre of the rotated y label
+constexpr double kXTickRoom = 2.2;   // x tick labels, under the frame
+constexpr double kXLabelAt = 3.2;    // centre of the x label
+constexpr double kTitleAt = 1.3;     // centre of the panel title
+constexpr double kLegendInset = 0.6; // legend box to frame
+
 // The axes frame inside a cell, leaving room for tick labels, axis labels
 // and the title; never thinner than a quarter of the cell, so a crowded grid
 // degrades into overlapping text rather than an inverted box.
 Box frame_box(const Figure& fig, const Panel& p, const Box& cell) {
   const double u = text_unit(fig);
-  const double left = u * (p.y_label.empty() ? 5.0 : 7.0);
-  const double bottom = u * (p.x_label.empty() ? 2.6 : 4.6);
-  const double top = u * (p.title.empty() ? 1.2 : 3.0);
-  const double right = u * 2.0;
+  const double left = u * (p.y_label.empty() ? kTickRoom + 0.6 : kYLabelAt + 1.4);
+  const double bottom = u * (p.x_label.empty() ? kXTickRoom : kXLabelAt + 1.2);
+  const double top = u * (p.title.empty() ? 1.0 : kTitleAt + 1.3);
+  const double right = u * 1.6;
   Box b{cell.left + left, cell.top + top, cell.right - right, cell.bottom - bottom};
   const double min_w = 0.25 * (cell.right - cell.left);
   const double min_h = 0.25 * (cell.bottom - cell.top);
@@ -183,18 +195,21 @@ Box frame_box(const Figure& fig, const Panel& p, const Box& cell) {
 constexpr double kZBack = -1.0, kZLines = 0.0, kZFront = 0.5;
 
 // Makes subsequent drawing map the data ranges exactly onto box, with text
-// of cap height u pixels.
-void enter_box(mglGraph& gr, const Figure& fig, const Box& b, const Range& xr, const Range& yr) {
+// of cap height text_scale * u pixels.
+void enter_box(mglGraph& gr, const Figure& fig, const Box& b, const Range& xr, const Range& yr,
+               double text_scale = 1.0) {
   const double w = fig.width, h = fig.height;
-  gr.InPlot(b.left / w, b.right / w, 1.0 - b.bottom / h, 1.0 - b.top / h, false);
   // MathGL shrinks every inplot by a "plot factor" (1.55) to leave room for
-  // rotation; it must be reset after InPlot, which restores the default.
+  // rotation; 1 must be set after InPlot. Before it, the automatic factor (0)
+  // must be restored: after a fixed factor, Legend() in the next inplot
+  // silently draws nothing (MathGL 8.0.1).
+  gr.SetPlotFactor(0.0);
+  gr.InPlot(b.left / w, b.right / w, 1.0 - b.bottom / h, 1.0 - b.top / h, false);
   gr.SetPlotFactor(1.0);
   // MathGL scales text with min(inplot width, inplot height) in pixels:
   // font size 1 has a cap height of that / 78.3. Undo that so text has the
   // same size in every panel, however flat.
-  const double side = std::min(b.right - b.left, b.bottom - b.top);
-  gr.SetFontSize(78.3 * text_unit(fig) / side);
+  gr.SetFontSize(78.3 * text_scale * text_unit(fig) / shorter_side(b));
   gr.SetRanges(xr.first, xr.second, yr.first, yr.second, kZBack, kZFront);
   gr.SetOrigin(xr.first, yr.first, kZBack);
 }
@@ -213,28 +228,53 @@ std::string literal(const std::string& text) {
   return out;
 }
 
-// Centred text with its vertical centre at pixel (x, y) of the image.
+// Text centred on pixel (x, y) of the image, optionally reading upwards.
+// Drawn in a whole-image inplot so that placement is in plain pixels,
+// independent of any panel's data ranges.
 void put_text(mglGraph& gr, const Figure& fig, double x, double y, const std::string& text,
-              double scale) {
-  enter_box(gr, fig, {0.0, 0.0, double(fig.width), double(fig.height)}, {0.0, 1.0}, {0.0, 1.0});
-  const double fx = x / fig.width, fy = 1.0 - y / fig.height;
-  gr.Puts(mglPoint(fx, fy), literal(text).c_str(), "k:CV", -scale);
+              double scale, bool vertical = false) {
+  const Box image{0.0, 0.0, double(fig.width), double(fig.height)};
+  enter_box(gr, fig, image, {0.0, double(fig.width)}, {0.0, double(fig.height)}, scale);
+  const mglPoint at(x, fig.height - y, kZFront);
+  const std::string s = literal(text);
+  gr.SetRotatedText(true);  // or the direction below is ignored
+  if (vertical)
+    gr.Puts(at, mglPoint(x, fig.height - y + 1.0, kZFront), s.c_str(), "k:CV");
+  else
+    gr.Puts(at, s.c_str(), "k:CV");
 }
 
 // --------------------------------------------------------------- drawing ---
 
 // A colour-blind-friendly cycle (Okabe-Ito, minus yellow which is invisible
-// on white), solid lines, width 2.
-constexpr std::array<const char*, 7> kCycle = {
-    "{x0072B2}-2", "{xD55E00}-2", "{x009E73}-2", "{xCC79A7}-2",
-    "{x56B4E9}-2", "{xE69F00}-2", "k-2"};
+// on white), solid lines.
+constexpr std::array<const char*, 7> kCycle = {"{x0072B2}", "{xD55E00}", "{x009E73}",
+                                               "{xCC79A7}", "{x56B4E9}", "{xE69F00}", "k"};
 
-std::string pen(const Series& s, std::size_t i) {
-  return s.style.empty() ? kCycle[i % kCycle.size()] : s.style;
+// MathGL pen widths are integers whose pixel width grows with the inplot's
+// shorter side: about 1 + (digit - 1) * side / 450 px (measured, 8.0.1).
+// Choosing the digit per inplot keeps strokes about kStroke text units
+// wide in every panel.
+constexpr double kStroke = 0.18;
+
+char width_digit(const Figure& fig, double side) {
+  const double px = kStroke * text_unit(fig);
+  const double digit = 1.0 + std::ceil((px - 1.0) * 450.0 / side);
+  return static_cast<char>('0' + std::clamp(static_cast<int>(digit), 2, 9));
+}
+
+// The series' own style if given, else the next colour of the cycle.
+std::string pen(const Series& s, std::size_t i, char width) {
+  if (!s.style.empty()) return s.style;
+  return std::string(kCycle[i % kCycle.size()]) + "-" + width;
 }
 
 constexpr const char* kShade = "{xD9D9D9}";
-constexpr const char* kMarker = "k3x";
+
+// Legend sample of a marker: no line (" "), a large 'x'. In the plot itself
+// markers are drawn as two strokes because MathGL marks are always 1 px thin.
+constexpr const char* kMarkerSample = "k 4x";
+constexpr double kMarkerHalf = 0.8;  // half the size of a marker, text units
 
 void draw_spans(mglGraph& gr, const Panel& p, const Range& xr, const Range& yr) {
   for (const Span& s : p.shaded) {
@@ -246,27 +286,29 @@ void draw_spans(mglGraph& gr, const Panel& p, const Range& xr, const Range& yr) 
   }
 }
 
-void draw_series(mglGraph& gr, const Panel& p) {
+void draw_series(mglGraph& gr, const Panel& p, char width) {
   for (std::size_t i = 0; i < p.series.size(); ++i) {
     const Series& s = p.series[i];
     const mglData x(s.x), y(s.y), z(std::vector<double>(s.x.size(), kZLines));
-    const std::string style = pen(s, i);
-    gr.Plot(x, y, z, style.c_str());
-    if (!s.label.empty()) gr.AddLegend(literal(s.label).c_str(), style.c_str());
+    gr.Plot(x, y, z, pen(s, i, width).c_str());
   }
 }
 
-void draw_markers(mglGraph& gr, const Panel& p) {
+void draw_markers(mglGraph& gr, const Figure& fig, const Panel& p, const Box& frame,
+                  const Range& xr, const Range& yr, char width) {
+  const double half = kMarkerHalf * text_unit(fig);
+  const double dx = half * (xr.second - xr.first) / (frame.right - frame.left);
+  const double dy = half * (yr.second - yr.first) / (frame.bottom - frame.top);
+  const std::string style = std::string("k-") + width;
   for (const Marker& m : p.markers) {
-    gr.Mark(mglPoint(m.x, m.y, kZFront), kMarker);
-    // " " = no line in the legend sample, only the mark.
-    if (!m.label.empty()) gr.AddLegend(literal(m.label).c_str(), "k 3x");
+    gr.Line(mglPoint(m.x - dx, m.y - dy, kZFront), mglPoint(m.x + dx, m.y + dy, kZFront), style.c_str());
+    gr.Line(mglPoint(m.x - dx, m.y + dy, kZFront), mglPoint(m.x + dx, m.y - dy, kZFront), style.c_str());
   }
 }
 
-// MathGL legend corners: 0 bottom-left, 1 bottom-right, 2 top-left,
-// 3 top-right. The legend goes where it hides the fewest data points;
-// ties prefer the top-right, the conventional place.
+// Legend corners as MathGL numbers them: bit 0 = right, bit 1 = top.
+// The legend goes where it hides the fewest data points; ties prefer the
+// top-right, the conventional place.
 int legend_corner(const Panel& p, const Range& xr, const Range& yr) {
   std::array<std::size_t, 4> hits{};
   auto count = [&](double x, double y) {
@@ -293,35 +335,86 @@ bool has_labels(const Panel& p) {
          std::any_of(p.markers.begin(), p.markers.end(), [](auto& m) { return !m.label.empty(); });
 }
 
-void draw_axes(mglGraph& gr, const Panel& p) {
+// MathGL puts a legend at "corner" (0 or 1) of an inner box that is only
+// 0.607 times the size of the inplot (measured with MathGL 8.0.1), so the
+// legend is drawn in an inplot enlarged by 1/0.607 around the frame, which
+// puts the legend's corner kLegendInset text units inside the frame's.
+// Its text also comes out at about 0.6 of the font size, hence the scale.
+// Entries are added only here because every InPlot() clears them.
+void draw_legend(mglGraph& gr, const Figure& fig, const Panel& p, const Box& frame, int corner) {
+  constexpr double kInner = 0.607, kTextScale = 1.7;
+  const double inset = kLegendInset * text_unit(fig);
+  const double cx = 0.5 * (frame.left + frame.right), cy = 0.5 * (frame.top + frame.bottom);
+  const double hx = (0.5 * (frame.right - frame.left) - inset) / kInner;
+  const double hy = (0.5 * (frame.bottom - frame.top) - inset) / kInner;
+  const Box box{cx - hx, cy - hy, cx + hx, cy + hy};
+  enter_box(gr, fig, box, {0.0, 1.0}, {0.0, 1.0}, kTextScale);
+  const char width = width_digit(fig, shorter_side(box));
+  gr.ClearLegend();
+  for (std::size_t i = 0; i < p.series.size(); ++i)
+    if (!p.series[i].label.empty())
+      gr.AddLegend(literal(p.series[i].label).c_str(), pen(p.series[i], i, width).c_str());
+  for (const Marker& m : p.markers)
+    if (!m.label.empty()) gr.AddLegend(literal(m.label).c_str(), kMarkerSample);
+  gr.Legend((corner & 1) ? 1.0 : 0.0, (corner & 2) ? 1.0 : 0.0, "#", "value 0.05");
+}
+
+// A 1-2-5 tick step giving at most max_ticks intervals over span. MathGL's
+// own choice depends only on the range, which crowds flat stacked panels.
+double nice_step(double span, double max_ticks) {
+  const double raw = span / std::max(1.0, max_ticks);
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * decade >= raw * (1.0 - 1e-9)) return m * decade;
+  return 10.0 * decade;
+}
+
+// Ticks at least kXTickGap / kYTickGap text units apart.
+constexpr double kXTickGap = 6.0, kYTickGap = 2.0;
+
+void draw_axes(mglGraph& gr, const Figure& fig, const Box& frame, const Range& xr,
+               const Range& yr) {
+  const double u = text_unit(fig);
+  const double xs = nice_step(xr.second - xr.first, (frame.right - frame.left) / (kXTickGap * u));
+  const double ys = nice_step(yr.second - yr.first, (frame.bottom - frame.top) / (kYTickGap * u));
+  gr.SetTicks('x', xs, 4, 0.0);  // 4 minor ticks: 1-2-5 steps split evenly in 5
+  gr.SetTicks('y', ys, 4, 0.0);
+  gr.SetRotatedText(false);  // horizontal y tick labels read better
   gr.Axis("xy");
   gr.Box("k", true);
-  if (!p.x_label.empty()) gr.Label('x', literal(p.x_label).c_str(), 0);
-  if (!p.y_label.empty()) gr.Label('y', literal(p.y_label).c_str(), 0);
+}
+
+// Titles and axis labels are placed by hand: MathGL's Label() positions
+// assume its own margins and collide with horizontal tick labels.
+void draw_texts(mglGraph& gr, const Figure& fig, const Panel& p, const Box& frame) {
+  const double u = text_unit(fig);
+  const double cx = 0.5 * (frame.left + frame.right), cy = 0.5 * (frame.top + frame.bottom);
+  if (!p.title.empty()) put_text(gr, fig, cx, frame.top - kTitleAt * u, p.title, 1.25);
+  if (!p.x_label.empty()) put_text(gr, fig, cx, frame.bottom + kXLabelAt * u, p.x_label, 1.15);
+  if (!p.y_label.empty())
+    put_text(gr, fig, frame.left - kYLabelAt * u, cy, p.y_label, 1.15, true);
 }
 
 void draw_panel(mglGraph& gr, const Figure& fig, std::size_t index) {
   const Panel& p = fig.panels[index];
-  const Box cell = cell_box(fig, index);
-  const Box frame = frame_box(fig, p, cell);
+  const Box frame = frame_box(fig, p, cell_box(fig, index));
   const Range xr = axis_range(p, true), yr = axis_range(p, false);
   enter_box(gr, fig, frame, xr, yr);
-  gr.ClearLegend();
   draw_spans(gr, p, xr, yr);
-  draw_series(gr, p);
-  draw_markers(gr, p);
-  draw_axes(gr, p);
-  if (p.legend && has_labels(p)) gr.Legend(legend_corner(p, xr, yr), "#", "value 0.05");
-  if (!p.title.empty())
-    put_text(gr, fig, 0.5 * (frame.left + frame.right), frame.top - 1.4 * text_unit(fig),
-             p.title, 1.2);
+  const char width = width_digit(fig, shorter_side(frame));
+  draw_series(gr, p, width);
+  draw_markers(gr, fig, p, frame, xr, yr, width);
+  draw_axes(gr, fig, frame, xr, yr);
+  if (p.legend && has_labels(p)) draw_legend(gr, fig, p, frame, legend_corner(p, xr, yr));
+  draw_texts(gr, fig, p, frame);
 }
 
 void render(mglGraph& gr, const Figure& fig) {
   gr.SetMarkSize(1.0);
   gr.Clf(1.0, 1.0, 1.0);
   for (std::size_t i = 0; i < fig.panels.size(); ++i) draw_panel(gr, fig, i);
-  if (!fig.title.empty()) put_text(gr, fig, 0.5 * fig.width, 0.5 * title_band(fig), fig.title, 1.5);
+  if (!fig.title.empty())
+    put_text(gr, fig, 0.5 * fig.width, 0.5 * title_band(fig), fig.title, 1.5);
 }
 
 // ---------------------------------------------------------------- output ---

@@ -12,3 +12,7 @@ function(has_add_test name)
 endfunction()
 
 add_subdirectory(model)
+add_subdirectory(engine)
+add_subdirectory(scenario)
+add_subdirectory(plot)
+add_subdirectory(app)

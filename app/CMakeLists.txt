@@ -1,0 +1,15 @@
+# The command line on top of the libraries. has_app holds what the commands (and the
+# studio, later) share; hybrid-studio is the executable.
+add_library(has_app STATIC
+  output_files.cpp
+  plan_files.cpp
+  planning.cpp
+  reproduce.cpp
+  reproduce_figures.cpp)
+target_include_directories(has_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(has_app PUBLIC has_engine has_scenario has_plot PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(has_app PRIVATE ${HAS_WARNINGS})
+
+add_executable(hybrid-studio main.cpp)
+target_link_libraries(hybrid-studio PRIVATE has_app CLI11::CLI11)
+target_compile_options(hybrid-studio PRIVATE ${HAS_WARNINGS})

@@ -1,0 +1,64 @@
+// hybrid-studio: the command line of Hybrid Actuator Studio.
+//   hybrid-studio plan SCENARIO.json --out DIR   one problem: DIR/summary.json, DIR/trajectory.csv
+//   hybrid-studio reproduce --out DIR            the paper's six runs, Table III, Fig. 3, Fig. 4
+// Every failure prints one line naming the problem and exits non-zero.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+#include "app/output_files.h"
+#include "app/plan_files.h"
+#include "app/planning.h"
+#include "app/reproduce.h"
+#include "scenario/scenario_json.h"
+
+namespace {
+
+int plan_command(const std::string& scenario_path, const std::string& out, bool single_start) {
+  const has::Scenario scenario = has::load_scenario(scenario_path);
+  const has::ModelPtr m = has::load_scenario_model(scenario);
+  has::EscapeOptions escape;
+  escape.enabled = !single_start;
+  const has::PlanOutcome outcome = has::run_plan(scenario, m.get(), escape);
+  has::write_plan_files(outcome, out);
+  const has::IlqgResult& best = outcome.result.best;
+  const has::ControlTotals totals = has::control_totals(best.plan.controls);
+  std::printf("cost %.6g  (%s, best start: %s)  Um %.1f  Ua %.1f  %.1f ms\nwrote %s\n", best.cost,
+              std::string(has::to_string(best.termination)).c_str(),
+              outcome.result.best_start.c_str(), totals.Um, totals.Ua, outcome.result.total_ms,
+              out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Hybrid Actuator Studio: optimal torque sharing of a pneumatic-electric ankle"};
+  app.require_subcommand(1);
+
+  std::string scenario_path, plan_out;
+  bool single_start = false;
+  CLI::App* plan = app.add_subcommand("plan", "Plan one scenario file");
+  plan->add_option("scenario", scenario_path, "Scenario JSON file")->required();
+  plan->add_option("--out", plan_out, "Output folder")->required();
+  plan->add_flag("--single-start", single_start,
+                 "One ILQG solve from zero controls, without the escape from poor optima");
+
+  std::string reproduce_out;
+  CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce the paper's experiments");
+  reproduce->add_option("--out", reproduce_out, "Output folder")->required();
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*plan) return plan_command(scenario_path, plan_out, single_start);
+    if (*reproduce) {
+      has::reproduce_paper(reproduce_out, std::cout);
+      return 0;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hybrid-studio: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,24 @@
+// The files of one plan: DIR/summary.json and DIR/trajectory.csv.
+//
+// trajectory.csv has the header t,theta,omega,P1,P2,i,vv1,vv2,vm,tau_a,tau_m,h1,h2:
+// one row per control step k (the state x_k, the control u_k applied from it, the
+// torques and string flags at x_k), then the final state x_N with the control
+// columns empty. Every number is written so that it reads back as the same double.
+#pragma once
+
+#include <string>
+
+#include "app/planning.h"
+
+namespace has {
+
+// The summary as JSON text: cost, iterations, converged, termination, solve_ms, Um,
+// Ua, final_state, the starts tried, the cost history, and the settings (the
+// scenario in the scenario-file schema).
+std::string plan_summary_json(const PlanOutcome& outcome);
+std::string plan_trajectory_csv(const PlanOutcome& outcome);
+
+// Writes both into `folder` (created if missing). Throws OutputError.
+void write_plan_files(const PlanOutcome& outcome, const std::string& folder);
+
+}  // namespace has

@@ -1,0 +1,10 @@
+# Google Benchmarks of the engine: the dynamics pieces, one ILQG iteration, one whole
+# solve and the default plan (plan_best) on the paper's problem. See docs/benchmarks.md.
+find_package(benchmark REQUIRED)
+
+add_executable(bench_engine
+  bench_pieces.cpp
+  bench_ilqg.cpp
+  bench_plan.cpp)
+target_compile_options(bench_engine PRIVATE ${HAS_WARNINGS})
+target_link_libraries(bench_engine PRIVATE has_engine benchmark::benchmark_main)

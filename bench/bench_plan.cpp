@@ -1,0 +1,49 @@
+// The default plan: plan_best with the default EscapeOptions (continuation through the
+// smoothed slack flag, the co-contraction start, the other actuator sets' plans as warm
+// starts) on the paper's grid.
+#include "bench/bench_common.h"
+#include "engine/best_optimum.h"
+
+namespace has::bench {
+namespace {
+
+void BM_Plan(benchmark::State& state, Backend b, int which, ActuatorSet set) {
+  auto dynamics = make_dynamics(b);
+  const OptimalControlProblem problem = paper_problem(which, set);
+  const EscapeOptions options;
+  double starts = 0, start_iterations = 0, best_iterations = 0, cost = 0;
+  for (auto _ : state) {
+    const PlanResult r = plan_best(*dynamics, problem, SlackLaw::kHard, plant().slack_width, options);
+    starts += static_cast<double>(r.starts.size());
+    for (const StartReport& s : r.starts) start_iterations += s.iterations;
+    best_iterations += r.best.iterations;
+    cost = r.best.cost;
+    benchmark::DoNotOptimize(r.best.cost);
+  }
+  using benchmark::Counter;
+  state.counters["starts"] = Counter(starts, Counter::kAvgIterations);
+  // ILQG iterations of this set's own starts (all continuation stages); the sibling
+  // plans behind the cross warm starts are not counted here but are in the time.
+  state.counters["iterations"] = Counter(start_iterations, Counter::kAvgIterations);
+  state.counters["best_iters"] = Counter(best_iterations, Counter::kAvgIterations);
+  state.counters["cost"] = cost;
+}
+
+const bool registered = [] {
+  for (Backend b : kBackends) {
+    for (int which : kCases) {
+      for (ActuatorSet set : kSets) {
+        const std::string suffix =
+            std::string(name(b)) + "/" + case_name(which) + "/" + set_name(set);
+        auto* bm = benchmark::RegisterBenchmark(("BM_Plan/" + suffix).c_str(), BM_Plan, b, which, set)
+                       ->Unit(benchmark::kMillisecond);
+        // The MuJoCo plans take seconds each: a few repetitions are enough.
+        if (b == Backend::kMujoco) bm->Iterations(2);
+      }
+    }
+  }
+  return true;
+}();
+
+}  // namespace
+}  // namespace has::bench

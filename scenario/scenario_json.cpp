@@ -1,0 +1,296 @@
+#include "scenario/scenario_json.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <set>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace has {
+namespace {
+
+// Ordered, so that a saved file lists its keys in the documented order.
+using Json = nlohmann::ordered_json;
+
+// A bad field value; the caller adds the source and the field name.
+struct BadValue : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+constexpr std::array kActuatorSets = {ActuatorSet::kHybrid, ActuatorSet::kMotorOnly,
+                                      ActuatorSet::kPneumaticOnly};
+constexpr std::array kSlackLaws = {SlackLaw::kHard, SlackLaw::kSmooth};
+constexpr std::array kBackends = {Backend::kAnalytic, Backend::kMujoco};
+constexpr std::array kSchemes = {DiscreteScheme::kExplicitEuler, DiscreteScheme::kMujocoEuler};
+
+// The file spelling of every enum value, one overload set for read_enum and the
+// writers. The model has no names for SlackLaw, so they are defined here.
+std::string_view name_of(ActuatorSet v) { return to_string(v); }
+std::string_view name_of(SlackLaw v) { return v == SlackLaw::kHard ? "hard" : "smooth"; }
+std::string_view name_of(Backend v) { return to_string(v); }
+std::string_view name_of(DiscreteScheme v) { return to_string(v); }
+
+const std::string& read_string(const Json& v) {
+  if (!v.is_string()) throw BadValue(std::string("expected a string, got ") + v.type_name());
+  return v.get_ref<const std::string&>();
+}
+
+double read_number(const Json& v) {
+  if (!v.is_number()) throw BadValue(std::string("expected a number, got ") + v.type_name());
+  return v.get<double>();
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> read_vector(const Json& v) {
+  const std::string expected = "expected an array of " + std::to_string(N) + " numbers, got ";
+  if (!v.is_array()) throw BadValue(expected + v.type_name());
+  if (v.size() != N) throw BadValue(expected + std::to_string(v.size()));
+  Eigen::Matrix<double, N, 1> out;
+  for (int k = 0; k < N; ++k) {
+    const Json& element = v[static_cast<std::size_t>(k)];
+    if (!element.is_number()) {
+      throw BadValue(expected + "a " + element.type_name() + " at index " + std::to_string(k));
+    }
+    out[k] = element.get<double>();
+  }
+  return out;
+}
+
+template <class E, std::size_t N>
+E read_enum(const Json& v, const std::array<E, N>& values) {
+  std::string allowed;
+  for (E e : values) allowed += (allowed.empty() ? "\"" : ", \"") + std::string(name_of(e)) + "\"";
+  if (!v.is_string()) throw BadValue("expected one of " + allowed + ", got " + v.type_name());
+  const std::string& text = v.get_ref<const std::string&>();
+  for (E e : values) {
+    if (name_of(e) == text) return e;
+  }
+  throw BadValue("unknown value \"" + text + "\"; allowed: " + allowed);
+}
+
+// nlohmann refuses to write invalid UTF-8; say so here rather than let its type_error out.
+Json write_string(const std::string& text) {
+  Json out = text;
+  try {
+    static_cast<void>(out.dump());
+  } catch (const Json::type_error&) {
+    throw BadValue("is not valid UTF-8, which a JSON file cannot hold");
+  }
+  return out;
+}
+
+template <class E>
+Json write_enum(E value) {
+  return std::string(name_of(value));
+}
+
+template <int N>
+Json write_vector(const Eigen::Matrix<double, N, 1>& v) {
+  Json out = Json::array();
+  for (int k = 0; k < N; ++k) out.push_back(v[k]);
+  return out;
+}
+
+// One key of the file: how it is read into a Scenario and written from one.
+struct Field {
+  const char* key;
+  void (*read)(const Json& value, Scenario* s);
+  Json (*write)(const Scenario& s);
+};
+
+// The schema, in file order.
+const std::array<Field, 12> kFields = {{
+    {"name", [](const Json& v, Scenario* s) { s->name = read_string(v); },
+     [](const Scenario& s) { return write_string(s.name); }},
+    {"model", [](const Json& v, Scenario* s) { s->model = read_string(v); },
+     [](const Scenario& s) { return write_string(s.model); }},
+    {"x0", [](const Json& v, Scenario* s) { s->x0 = read_vector<kStateDim>(v); },
+     [](const Scenario& s) { return write_vector(s.x0); }},
+    {"x_des", [](const Json& v, Scenario* s) { s->x_des = read_vector<kStateDim>(v); },
+     [](const Scenario& s) { return write_vector(s.x_des); }},
+    {"Wx", [](const Json& v, Scenario* s) { s->Wx = read_vector<kStateDim>(v); },
+     [](const Scenario& s) { return write_vector(s.Wx); }},
+    {"Wu", [](const Json& v, Scenario* s) { s->Wu = read_vector<kControlDim>(v); },
+     [](const Scenario& s) { return write_vector(s.Wu); }},
+    {"horizon_s", [](const Json& v, Scenario* s) { s->horizon_s = read_number(v); },
+     [](const Scenario& s) { return Json(s.horizon_s); }},
+    {"dt", [](const Json& v, Scenario* s) { s->dt = read_number(v); },
+     [](const Scenario& s) { return Json(s.dt); }},
+    {"actuators", [](const Json& v, Scenario* s) { s->actuators = read_enum(v, kActuatorSets); },
+     [](const Scenario& s) { return write_enum(s.actuators); }},
+    {"slack", [](const Json& v, Scenario* s) { s->slack = read_enum(v, kSlackLaws); },
+     [](const Scenario& s) { return write_enum(s.slack); }},
+    {"backend", [](const Json& v, Scenario* s) { s->backend = read_enum(v, kBackends); },
+     [](const Scenario& s) { return write_enum(s.backend); }},
+    {"scheme", [](const Json& v, Scenario* s) { s->scheme = read_enum(v, kSchemes); },
+     [](const Scenario& s) { return write_enum(s.scheme); }},
+}};
+
+std::string known_keys() {
+  std::string keys;
+  for (const Field& f : kFields) keys += (keys.empty() ? "" : ", ") + std::string(f.key);
+  return keys;
+}
+
+std::string field_prefix(const std::string& key) { return "field \"" + key + "\": "; }
+
+// nlohmann's messages start with an id such as "[json.exception.parse_error.101] ".
+std::string without_id(const char* what) {
+  const std::string_view text(what);
+  const auto end = text.find("] ");
+  return std::string(text.starts_with('[') && end != text.npos ? text.substr(end + 2) : text);
+}
+
+// Parses the text into a top-level object. A parser callback watches the top-level
+// keys: nlohmann keeps the last of repeated keys silently, and its number overflow
+// error (e.g. 1e999) carries no position, so the key being read is all that places it.
+Json parse_object(const std::string& text, const std::string& source) {
+  std::string current_key, repeated_key;
+  std::set<std::string> seen;
+  const auto watch = [&](int depth, Json::parse_event_t event, Json& parsed) {
+    if (depth == 1 && event == Json::parse_event_t::key) {
+      current_key = parsed.get<std::string>();
+      if (!seen.insert(current_key).second && repeated_key.empty()) repeated_key = current_key;
+    }
+    return true;
+  };
+  Json doc;
+  try {
+    doc = Json::parse(text, watch);
+  } catch (const Json::out_of_range& e) {  // parse throws it only for number overflow
+    const std::string where = current_key.empty() ? "" : field_prefix(current_key);
+    throw ScenarioError(source + ": " + where + without_id(e.what()) +
+                        " (the number is too large for a double)");
+  } catch (const Json::exception& e) {
+    throw ScenarioError(source + ": malformed JSON: " + without_id(e.what()));
+  }
+  if (!doc.is_object()) {
+    throw ScenarioError(source + ": expected a JSON object at the top level, got " +
+                        doc.type_name());
+  }
+  if (!repeated_key.empty()) {
+    throw ScenarioError(source + ": key \"" + repeated_key + "\" appears more than once");
+  }
+  return doc;
+}
+
+void read_field(const std::string& key, const Json& value, const std::string& source, Scenario* s) {
+  const auto field =
+      std::find_if(kFields.begin(), kFields.end(), [&](const Field& f) { return key == f.key; });
+  if (field == kFields.end()) {
+    throw ScenarioError(source + ": unknown key \"" + key + "\"; known keys: " + known_keys());
+  }
+  try {
+    field->read(value, s);
+  } catch (const BadValue& e) {
+    throw ScenarioError(source + ": " + field_prefix(key) + e.what());
+  }
+}
+
+// `who` prefixes error messages: the caller, or the file being saved.
+std::string to_json_text(const Scenario& s, const std::string& who) {
+  Json doc = Json::object();
+  for (const Field& f : kFields) {
+    try {
+      doc[f.key] = f.write(s);
+    } catch (const BadValue& e) {
+      throw ScenarioError(who + ": " + field_prefix(f.key) + e.what());
+    }
+  }
+  return doc.dump(2) + "\n";
+}
+
+[[noreturn]] void fail(const std::string& path, const char* what, int error) {
+  throw ScenarioError(path + ": " + what + ": " + std::strerror(error));
+}
+
+std::string read_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(path, "cannot open the scenario file", errno);
+  std::string text;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n == 0) break;
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int error = errno;
+      ::close(fd);
+      fail(path, "cannot read the scenario file", error);
+    }
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return text;
+}
+
+// Writes `text` to the file `name`; 0, or the errno of the first failure.
+int write_file(const std::string& name, const std::string& text) {
+  const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) return errno;
+  int error = 0;
+  for (std::size_t done = 0; done < text.size() && error == 0;) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno != EINTR) error = errno;
+    if (n > 0) done += static_cast<std::size_t>(n);
+  }
+  // Without fsync a crash soon after the rename can leave an empty file on some
+  // file systems, which is exactly what the temporary file is meant to prevent.
+  if (error == 0 && ::fsync(fd) != 0) error = errno;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  return error;
+}
+
+// Next to the target, so that rename stays within one file system. The pid and a
+// counter keep concurrent saves apart; a leftover from a crashed process of the same
+// pid is one of ours and may be overwritten.
+std::string temporary_name(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& json_text, const std::string& source_name) {
+  const Json doc = parse_object(json_text, source_name);
+  Scenario s;
+  for (const auto& item : doc.items()) read_field(item.key(), item.value(), source_name, &s);
+  // MuJoCo integrates with its own scheme, so that is the only possible default there.
+  if (s.backend == Backend::kMujoco && !doc.contains("scheme")) {
+    s.scheme = DiscreteScheme::kMujocoEuler;
+  }
+  if (const std::string problem = check_scenario(s); !problem.empty()) {
+    throw ScenarioError(source_name + ": " + problem);
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) { return parse_scenario(read_file(path), path); }
+
+std::string scenario_to_json(const Scenario& s) { return to_json_text(s, "scenario_to_json"); }
+
+void save_scenario(const Scenario& s, const std::string& path) {
+  if (const std::string problem = check_scenario(s); !problem.empty()) {
+    throw ScenarioError(path + ": not saved, the scenario could not be loaded again: " + problem);
+  }
+  const std::string text = to_json_text(s, path);
+  const std::string temporary = temporary_name(path);
+  if (const int error = write_file(temporary, text); error != 0) {
+    ::unlink(temporary.c_str());
+    fail(path, "cannot save the scenario file", error);
+  }
+  if (::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temporary.c_str());
+    fail(path, "cannot save the scenario file", error);
+  }
+}
+
+}  // namespace has

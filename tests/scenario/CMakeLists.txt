@@ -1,0 +1,2 @@
+has_add_test(test_scenario test_scenario.cpp)
+target_link_libraries(test_scenario PRIVATE has_scenario)
