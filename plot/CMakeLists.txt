@@ -15,7 +15,8 @@ add_library(has_plot STATIC figure.cpp figure.h)
 # The repository root, so users write #include "plot/figure.h".
 get_filename_component(HAS_PLOT_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
 target_include_directories(has_plot PUBLIC ${HAS_PLOT_ROOT})
-# SYSTEM: MathGL's headers are not -Wpedantic clean and must not trip -Werror.
+# SYSTEM: MathGL's headers are not warning-clean (unknown OpenMP pragmas,
+# misleading indentation) and must not trip -Werror.
 target_include_directories(has_plot SYSTEM PRIVATE ${MathGL2_INCLUDE_DIRS})
 target_link_libraries(has_plot PRIVATE ${HAS_MATHGL_LIBRARY})
 target_compile_features(has_plot PUBLIC cxx_std_20)

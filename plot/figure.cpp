@@ -15,8 +15,10 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string_view>
+#include <vector>
 
 namespace has::plot {
 namespace {
@@ -132,12 +134,105 @@ Range axis_range(const Panel& p, bool want_x) {
   return padded(e.first, e.second);
 }
 
+// ----------------------------------------------------------------- ticks ---
+
+// A 1-2-2.5-5 tick step giving at most max_ticks (and never more than
+// kMaxTicks) intervals over span. MathGL's own choice depends only on the
+// range, which crowds flat stacked panels; 2.5 avoids the jump from 2 to 5
+// leaving a single tick.
+constexpr double kMaxTicks = 8.0;
+
+double nice_step(double span, double max_ticks) {
+  const double raw = span / std::clamp(max_ticks, 1.0, kMaxTicks);
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0})
+    if (m * decade >= raw * (1.0 - 1e-9)) return m * decade;
+  return 10.0 * decade;
+}
+
+// Multiples of step inside r (snapped so that 0 does not print as "-0").
+std::vector<double> tick_values(const Range& r, double step) {
+  std::vector<double> v;
+  const double slack = 1e-9 * step;
+  for (double k = std::ceil((r.first - slack) / step); k * step <= r.second + slack; k += 1.0)
+    v.push_back(std::abs(k) < 0.5 ? 0.0 : k * step);
+  return v;
+}
+
+int decade_of(double v) { return static_cast<int>(std::floor(std::log10(std::abs(v)) + 1e-9)); }
+
+// Decimal places that print every multiple of step exactly (0.25 -> 2).
+int places_for(double step) {
+  int places = std::max(0, -decade_of(step));
+  auto scaled = [&] { return step * std::pow(10.0, places); };
+  while (places < 12 && std::abs(scaled() - std::round(scaled())) > 1e-6) ++places;
+  return places;
+}
+
+// "7.5e-5", "1e5": as many significant digits as the labels of one axis
+// need to differ, no trailing zeros.
+std::string scientific_label(double v, int significant) {
+  if (v == 0.0) return "0";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*e", std::clamp(significant, 1, 15) - 1, v);  // "-7.50e-05"
+  const std::string s = buf;
+  const std::size_t e = s.find('e');
+  std::string mantissa = s.substr(0, e);
+  if (mantissa.find('.') != std::string::npos) {
+    while (mantissa.back() == '0') mantissa.pop_back();
+    if (mantissa.back() == '.') mantissa.pop_back();
+  }
+  return mantissa + "e" + std::to_string(std::stoi(s.substr(e + 1)));
+}
+
+// Tick positions and their labels. Labels are plain decimals sharing one
+// number of places ("0.0 0.5 1.0"), or scientific when those would get long.
+// MathGL's own labels would switch to a shared "x10^n" factor printed above
+// the frame, where it collides with titles.
+struct Ticks {
+  std::vector<double> values;
+  std::vector<std::string> labels;
+};
+
+Ticks make_ticks(const Range& r, double length_px, double gap_px) {
+  const double step = nice_step(r.second - r.first, length_px / gap_px);
+  const double largest = std::max(std::abs(r.first), std::abs(r.second));
+  const bool scientific = largest >= 1e5 || step < 1e-3;
+  const int places = places_for(step);
+  const int significant = decade_of(largest) + places + 1;  // digits down to the step's last
+  Ticks t{tick_values(r, step), {}};
+  for (double v : t.values) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", places, v);
+    t.labels.push_back(scientific ? scientific_label(v, significant) : buf);
+  }
+  return t;
+}
+
+// Width of the widest label in text units, from glyph widths measured on
+// MathGL's default font (digits and 'e' 0.74, '.' 0.35, minus 0.85),
+// rounded up a little.
+double widest_label(const Ticks& t) {
+  double widest = 0.0;
+  for (const std::string& l : t.labels) {
+    double w = 0.0;
+    for (char c : l) w += c == '.' ? 0.4 : c == '-' ? 0.9 : 0.76;
+    widest = std::max(widest, w);
+  }
+  return widest;
+}
+
 // ---------------------------------------------------------------- layout ---
 
 // Everything is sized in "text units" u (the height of a capital letter, in
-// pixels) so margins grow with the text; u grows with the image so a large
-// image looks like an enlarged small one.
-constexpr double kUnitsPerMinSide = 1.0 / 64.0;
+// pixels) so margins grow with the text. u grows with the image, so a larger
+// image looks like an enlarged smaller one (what print at a higher DPI
+// needs), and shrinks for dense grids, whose cells would otherwise be all
+// margin. 1200 x 900 with one panel gives u = 14 px.
+double text_unit(const Figure& fig) {
+  const double w = fig.width, h = fig.height;
+  return std::min({std::sqrt(w * h) / 74.0, h / fig.rows / 12.0, w / fig.cols / 18.0});
+}
 
 // Pixel rectangle, origin at the top-left corner of the image.
 struct Box {
@@ -146,12 +241,12 @@ struct Box {
 
 double shorter_side(const Box& b) { return std::min(b.right - b.left, b.bottom - b.top); }
 
-double text_unit(const Figure& fig) {
-  return std::min(fig.width, fig.height) * kUnitsPerMinSide;
-}
-
 double title_band(const Figure& fig) {
   return text_unit(fig) * (fig.title.empty() ? 0.5 : 3.6);
+}
+
+std::size_t column_of(const Figure& fig, std::size_t index) {
+  return index % static_cast<std::size_t>(fig.cols);
 }
 
 Box cell_box(const Figure& fig, std::size_t index) {
@@ -159,26 +254,26 @@ Box cell_box(const Figure& fig, std::size_t index) {
   const double w = double(fig.width) / fig.cols;
   const double h = (fig.height - band) / fig.rows;
   const double r = double(index / static_cast<std::size_t>(fig.cols));
-  const double c = double(index % static_cast<std::size_t>(fig.cols));
+  const double c = double(column_of(fig, index));
   return {c * w, band + r * h, (c + 1) * w, band + (r + 1) * h};
 }
 
-// Margins around the axes frame, in text units. Fixed rather than measured
-// from the tick labels so that stacked panels line up; y tick labels up to
-// about six characters ("-0.025") fit.
-constexpr double kTickRoom = 4.4;    // y tick labels, left of the frame
-constexpr double kYLabelAt = 5.3;    // centre of the rotated y label
-constexpr double kXTickRoom = 2.2;   // x tick labels, under the frame
-constexpr double kXLabelAt = 3.2;    // centre of the x label
-constexpr double kTitleAt = 1.3;     // centre of the panel title
-constexpr double kLegendInset = 0.6; // legend box to frame
+// Positions around the axes frame, in text units.
+constexpr double kTickGap = 0.8;      // frame to y tick labels (MathGL's offset)
+constexpr double kYLabelGap = 0.9;    // y tick labels to the centre of the y label
+constexpr double kXTickRoom = 2.2;    // x tick labels, under the frame
+constexpr double kXLabelAt = 3.2;     // centre of the x label, under the frame
+constexpr double kTitleAt = 1.3;      // centre of the panel title, over the frame
+constexpr double kLegendInset = 0.6;  // legend box to frame
+constexpr double kXTickGap = 6.0;     // least distance between x ticks
+constexpr double kYTickGap = 2.4;     // least distance between y ticks
 
-// The axes frame inside a cell, leaving room for tick labels, axis labels
-// and the title; never thinner than a quarter of the cell, so a crowded grid
-// degrades into overlapping text rather than an inverted box.
-Box frame_box(const Figure& fig, const Panel& p, const Box& cell) {
+// The axes frame inside a cell, leaving room for tick labels (y_room text
+// units), axis labels and the title; never thinner than a quarter of the
+// cell, so a crowded grid degrades into overlapping text, not an inverted box.
+Box frame_box(const Figure& fig, const Panel& p, const Box& cell, double y_room) {
   const double u = text_unit(fig);
-  const double left = u * (p.y_label.empty() ? kTickRoom + 0.6 : kYLabelAt + 1.4);
+  const double left = u * (y_room + (p.y_label.empty() ? 0.6 : kYLabelGap + 1.0));
   const double bottom = u * (p.x_label.empty() ? kXTickRoom : kXLabelAt + 1.2);
   const double top = u * (p.title.empty() ? 1.0 : kTitleAt + 1.3);
   const double right = u * 1.6;
@@ -188,6 +283,39 @@ Box frame_box(const Figure& fig, const Panel& p, const Box& cell) {
   if (b.right - b.left < min_w) b.right = b.left + min_w;
   if (b.bottom - b.top < min_h) b.top = b.bottom - min_h;
   return b;
+}
+
+// Where and what one panel draws.
+struct Layout {
+  Box frame;
+  Range x, y;
+  Ticks x_ticks, y_ticks;
+  double y_room;  // text units between frame and y label reserved for tick labels
+};
+
+// The y tick labels decide the left margin, and all panels of a column get
+// the widest one so that stacked frames line up. Frame heights (and so the
+// y ticks) do not depend on the left margin, which breaks the circularity.
+std::vector<Layout> plan(const Figure& fig) {
+  const double u = text_unit(fig);
+  std::vector<Layout> out;
+  std::vector<double> room(static_cast<std::size_t>(fig.cols), 0.0);
+  for (std::size_t i = 0; i < fig.panels.size(); ++i) {
+    const Panel& p = fig.panels[i];
+    const Box probe = frame_box(fig, p, cell_box(fig, i), 0.0);
+    Layout l{probe, axis_range(p, true), axis_range(p, false), {}, {}, 0.0};
+    l.y_ticks = make_ticks(l.y, probe.bottom - probe.top, kYTickGap * u);
+    double& r = room[column_of(fig, i)];
+    r = std::max(r, kTickGap + std::max(1.5, widest_label(l.y_ticks)));
+    out.push_back(std::move(l));
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    Layout& l = out[i];
+    l.y_room = room[column_of(fig, i)];
+    l.frame = frame_box(fig, fig.panels[i], cell_box(fig, i), l.y_room);
+    l.x_ticks = make_ticks(l.x, l.frame.right - l.frame.left, kXTickGap * u);
+  }
+  return out;
 }
 
 // Depths: MathGL composites by z, not by drawing order, and its z axis
@@ -252,29 +380,98 @@ constexpr std::array<const char*, 7> kCycle = {"{x0072B2}", "{xD55E00}", "{x009E
                                                "{xCC79A7}", "{x56B4E9}", "{xE69F00}", "k"};
 
 // MathGL pen widths are integers whose pixel width grows with the inplot's
-// shorter side: about 1 + (digit - 1) * side / 450 px (measured, 8.0.1).
-// Choosing the digit per inplot keeps strokes about kStroke text units
-// wide in every panel.
-constexpr double kStroke = 0.18;
+// shorter side: about 1 + (digit - 1) * side / 450 px for sides of 300 px
+// and more; flatter inplots cap strokes at ~3 px (measured, 8.0.1). Lines
+// are therefore drawn in a "pen box" (see pen_box) whose shorter side is at
+// least kPenSide, and series widths are nominal (1-9, default 2), converted
+// to the digit that gives kStrokePerWidth text units per width step, so a
+// width looks the same in a big single panel and a flat stacked one.
+constexpr double kPenSide = 450.0;
+constexpr double kStrokePerWidth = 0.09;
+constexpr int kDefaultWidth = 2;
 
-char width_digit(const Figure& fig, double side) {
-  const double px = kStroke * text_unit(fig);
-  const double digit = 1.0 + std::ceil((px - 1.0) * 450.0 / side);
-  return static_cast<char>('0' + std::clamp(static_cast<int>(digit), 2, 9));
+char width_digit(const Figure& fig, double side, int nominal = kDefaultWidth) {
+  const double px = kStrokePerWidth * nominal * text_unit(fig);
+  const double digit = 1.0 + std::ceil((px - 1.0) * kPenSide / side);
+  return static_cast<char>('0' + std::clamp(static_cast<int>(digit), 1, 9));
 }
 
-// The series' own style if given, else the next colour of the cycle.
-std::string pen(const Series& s, std::size_t i, char width) {
-  if (!s.style.empty()) return s.style;
-  return std::string(kCycle[i % kCycle.size()]) + "-" + width;
+// A MathGL pen for a series: its own style with the width digit (outside
+// "{...}" colour specs) replaced by the scaled one, or else the next colour
+// of the cycle, solid.
+std::string pen(const Figure& fig, const Series& s, std::size_t i, double side) {
+  if (s.style.empty()) return std::string(kCycle[i % kCycle.size()]) + "-" + width_digit(fig, side);
+  std::string out;
+  int nominal = kDefaultWidth;
+  bool in_braces = false;
+  for (char c : s.style) {
+    in_braces = c == '{' ? true : c == '}' ? false : in_braces;
+    if (!in_braces && c >= '0' && c <= '9') nominal = std::max(1, c - '0');
+    else out += c;
+  }
+  return out + width_digit(fig, side, nominal);
 }
 
 constexpr const char* kShade = "{xD9D9D9}";
 
-// Legend sample of a marker: no line (" "), a large 'x'. In the plot itself
-// markers are drawn as two strokes because MathGL marks are always 1 px thin.
+// Legend sample of a marker: no line (" "), a large 'x'.
 constexpr const char* kMarkerSample = "k 4x";
 constexpr double kMarkerHalf = 0.8;  // half the size of a marker, text units
+
+// The frame with its shorter side stretched (about its centre) to
+// kPenSide or the longer side, whichever is smaller, and the data ranges
+// stretched alike, so data coordinates land on the same pixels as in the
+// frame. MathGL then only clips at the pen box; clip_polyline clips to
+// the frame.
+struct PenBox {
+  Box box;
+  Range x, y;
+};
+
+PenBox pen_box(const Box& f, const Range& xr, const Range& yr) {
+  const double w = f.right - f.left, h = f.bottom - f.top;
+  const double side = std::max(std::min(w, h), std::min(std::max(w, h), kPenSide));
+  const double sx = std::max(1.0, side / w), sy = std::max(1.0, side / h);
+  auto grow = [](double a, double b, double s) {
+    const double c = 0.5 * (a + b), half = 0.5 * (b - a) * s;
+    return Range{c - half, c + half};
+  };
+  const Range bx = grow(f.left, f.right, sx), by = grow(f.top, f.bottom, sy);
+  return {{bx.first, by.first, bx.second, by.second},
+          grow(xr.first, xr.second, sx), grow(yr.first, yr.second, sy)};
+}
+
+// Liang-Barsky: narrows [t0, t1] to where p * t <= q; false once empty.
+bool clip_edge(double p, double q, double& t0, double& t1) {
+  if (p == 0.0) return q >= 0.0;
+  const double r = q / p;
+  if (p < 0.0) t0 = std::max(t0, r);
+  else t1 = std::min(t1, r);
+  return t0 <= t1;
+}
+
+// The parts of the polyline inside xr x yr as one array pair, pieces
+// separated by NaN, where MathGL leaves a gap.
+std::pair<std::vector<double>, std::vector<double>> clip_polyline(const Series& s, const Range& xr,
+                                                                  const Range& yr) {
+  const double gap = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> x, y;
+  bool joined = false;  // the last point pushed is where the next segment starts
+  for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
+    const double x0 = s.x[i], y0 = s.y[i], dx = s.x[i + 1] - x0, dy = s.y[i + 1] - y0;
+    double t0 = 0.0, t1 = 1.0;
+    const bool inside = clip_edge(-dx, x0 - xr.first, t0, t1) && clip_edge(dx, xr.second - x0, t0, t1) &&
+                        clip_edge(-dy, y0 - yr.first, t0, t1) && clip_edge(dy, yr.second - y0, t0, t1);
+    if (!inside) { joined = false; continue; }
+    if (!joined || t0 > 0.0) {
+      if (!x.empty()) x.push_back(gap), y.push_back(gap);
+      x.push_back(x0 + t0 * dx), y.push_back(y0 + t0 * dy);
+    }
+    x.push_back(x0 + t1 * dx), y.push_back(y0 + t1 * dy);
+    joined = t1 >= 1.0;
+  }
+  return {std::move(x), std::move(y)};
+}
 
 void draw_spans(mglGraph& gr, const Panel& p, const Range& xr, const Range& yr) {
   for (const Span& s : p.shaded) {
@@ -286,21 +483,29 @@ void draw_spans(mglGraph& gr, const Panel& p, const Range& xr, const Range& yr) 
   }
 }
 
-void draw_series(mglGraph& gr, const Panel& p, char width) {
+void draw_series(mglGraph& gr, const Figure& fig, const Panel& p, const Layout& l) {
+  const double side = shorter_side(pen_box(l.frame, l.x, l.y).box);
   for (std::size_t i = 0; i < p.series.size(); ++i) {
-    const Series& s = p.series[i];
-    const mglData x(s.x), y(s.y), z(std::vector<double>(s.x.size(), kZLines));
-    gr.Plot(x, y, z, pen(s, i, width).c_str());
+    auto [x, y] = clip_polyline(p.series[i], l.x, l.y);
+    if (x.empty()) continue;
+    // Equal depths would leave the stacking order to MathGL; spreading the
+    // series over [kZLines, kZFront) puts later ones on top.
+    const double depth = kZLines + (kZFront - kZLines) * double(i) / double(p.series.size());
+    const mglData mx(x), my(y), mz(std::vector<double>(x.size(), depth));
+    gr.Plot(mx, my, mz, pen(fig, p.series[i], i, side).c_str());
   }
 }
 
-void draw_markers(mglGraph& gr, const Figure& fig, const Panel& p, const Box& frame,
-                  const Range& xr, const Range& yr, char width) {
+// Two strokes, because MathGL marks are always 1 px thin. Markers outside
+// the frame are left out (the pen box would not clip them).
+void draw_markers(mglGraph& gr, const Figure& fig, const Panel& p, const Layout& l) {
   const double half = kMarkerHalf * text_unit(fig);
-  const double dx = half * (xr.second - xr.first) / (frame.right - frame.left);
-  const double dy = half * (yr.second - yr.first) / (frame.bottom - frame.top);
+  const double dx = half * (l.x.second - l.x.first) / (l.frame.right - l.frame.left);
+  const double dy = half * (l.y.second - l.y.first) / (l.frame.bottom - l.frame.top);
+  const char width = width_digit(fig, shorter_side(pen_box(l.frame, l.x, l.y).box));
   const std::string style = std::string("k-") + width;
   for (const Marker& m : p.markers) {
+    if (m.x < l.x.first || m.x > l.x.second || m.y < l.y.first || m.y > l.y.second) continue;
     gr.Line(mglPoint(m.x - dx, m.y - dy, kZFront), mglPoint(m.x + dx, m.y + dy, kZFront), style.c_str());
     gr.Line(mglPoint(m.x - dx, m.y + dy, kZFront), mglPoint(m.x + dx, m.y - dy, kZFront), style.c_str());
   }
@@ -349,82 +554,80 @@ void draw_legend(mglGraph& gr, const Figure& fig, const Panel& p, const Box& fra
   const double hy = (0.5 * (frame.bottom - frame.top) - inset) / kInner;
   const Box box{cx - hx, cy - hy, cx + hx, cy + hy};
   enter_box(gr, fig, box, {0.0, 1.0}, {0.0, 1.0}, kTextScale);
-  const char width = width_digit(fig, shorter_side(box));
   gr.ClearLegend();
   for (std::size_t i = 0; i < p.series.size(); ++i)
     if (!p.series[i].label.empty())
-      gr.AddLegend(literal(p.series[i].label).c_str(), pen(p.series[i], i, width).c_str());
+      gr.AddLegend(literal(p.series[i].label).c_str(), pen(fig, p.series[i], i, shorter_side(box)).c_str());
   for (const Marker& m : p.markers)
     if (!m.label.empty()) gr.AddLegend(literal(m.label).c_str(), kMarkerSample);
   gr.Legend((corner & 1) ? 1.0 : 0.0, (corner & 2) ? 1.0 : 0.0, "#", "value 0.05");
 }
 
-// A 1-2-5 tick step giving at most max_ticks intervals over span. MathGL's
-// own choice depends only on the range, which crowds flat stacked panels.
-double nice_step(double span, double max_ticks) {
-  const double raw = span / std::max(1.0, max_ticks);
-  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0})
-    if (m * decade >= raw * (1.0 - 1e-9)) return m * decade;
-  return 10.0 * decade;
+// MathGL wants the labels as one '\n'-separated wide string; '-' becomes a
+// real minus sign, as in typeset figures.
+void set_ticks(mglGraph& gr, char axis, const Ticks& t) {
+  std::wstring all;
+  for (const std::string& label : t.labels) {
+    if (!all.empty()) all += L'\n';
+    for (char c : label) all += c == '-' ? L'\u2212' : wchar_t(c);
+  }
+  gr.SetTicksVal(axis, mglData(t.values), all.c_str());
 }
 
-// Ticks at least kXTickGap / kYTickGap text units apart.
-constexpr double kXTickGap = 6.0, kYTickGap = 2.0;
-
-void draw_axes(mglGraph& gr, const Figure& fig, const Box& frame, const Range& xr,
-               const Range& yr) {
-  const double u = text_unit(fig);
-  const double xs = nice_step(xr.second - xr.first, (frame.right - frame.left) / (kXTickGap * u));
-  const double ys = nice_step(yr.second - yr.first, (frame.bottom - frame.top) / (kYTickGap * u));
-  gr.SetTicks('x', xs, 4, 0.0);  // 4 minor ticks: 1-2-5 steps split evenly in 5
-  gr.SetTicks('y', ys, 4, 0.0);
+void draw_axes(mglGraph& gr, const Layout& l) {
+  set_ticks(gr, 'x', l.x_ticks);
+  set_ticks(gr, 'y', l.y_ticks);
   gr.SetRotatedText(false);  // horizontal y tick labels read better
+  gr.SetTickSkip(false);     // the tick steps already leave room for every label
   gr.Axis("xy");
   gr.Box("k", true);
 }
 
 // Titles and axis labels are placed by hand: MathGL's Label() positions
 // assume its own margins and collide with horizontal tick labels.
-void draw_texts(mglGraph& gr, const Figure& fig, const Panel& p, const Box& frame) {
+void draw_texts(mglGraph& gr, const Figure& fig, const Panel& p, const Layout& l) {
   const double u = text_unit(fig);
-  const double cx = 0.5 * (frame.left + frame.right), cy = 0.5 * (frame.top + frame.bottom);
-  if (!p.title.empty()) put_text(gr, fig, cx, frame.top - kTitleAt * u, p.title, 1.25);
-  if (!p.x_label.empty()) put_text(gr, fig, cx, frame.bottom + kXLabelAt * u, p.x_label, 1.15);
+  const Box& f = l.frame;
+  const double cx = 0.5 * (f.left + f.right), cy = 0.5 * (f.top + f.bottom);
+  if (!p.title.empty()) put_text(gr, fig, cx, f.top - kTitleAt * u, p.title, 1.25);
+  if (!p.x_label.empty()) put_text(gr, fig, cx, f.bottom + kXLabelAt * u, p.x_label, 1.15);
   if (!p.y_label.empty())
-    put_text(gr, fig, frame.left - kYLabelAt * u, cy, p.y_label, 1.15, true);
+    put_text(gr, fig, f.left - (l.y_room + kYLabelGap) * u, cy, p.y_label, 1.15, true);
 }
 
-void draw_panel(mglGraph& gr, const Figure& fig, std::size_t index) {
-  const Panel& p = fig.panels[index];
-  const Box frame = frame_box(fig, p, cell_box(fig, index));
-  const Range xr = axis_range(p, true), yr = axis_range(p, false);
-  enter_box(gr, fig, frame, xr, yr);
-  draw_spans(gr, p, xr, yr);
-  const char width = width_digit(fig, shorter_side(frame));
-  draw_series(gr, p, width);
-  draw_markers(gr, fig, p, frame, xr, yr, width);
-  draw_axes(gr, fig, frame, xr, yr);
-  if (p.legend && has_labels(p)) draw_legend(gr, fig, p, frame, legend_corner(p, xr, yr));
-  draw_texts(gr, fig, p, frame);
+void draw_panel(mglGraph& gr, const Figure& fig, const Panel& p, const Layout& l) {
+  enter_box(gr, fig, l.frame, l.x, l.y);
+  draw_spans(gr, p, l.x, l.y);
+  draw_axes(gr, l);
+  const PenBox pens = pen_box(l.frame, l.x, l.y);
+  enter_box(gr, fig, pens.box, pens.x, pens.y);
+  draw_series(gr, fig, p, l);
+  draw_markers(gr, fig, p, l);
+  if (p.legend && has_labels(p)) draw_legend(gr, fig, p, l.frame, legend_corner(p, l.x, l.y));
+  draw_texts(gr, fig, p, l);
 }
 
 void render(mglGraph& gr, const Figure& fig) {
   gr.SetMarkSize(1.0);
   gr.Clf(1.0, 1.0, 1.0);
-  for (std::size_t i = 0; i < fig.panels.size(); ++i) draw_panel(gr, fig, i);
+  const std::vector<Layout> layout = plan(fig);
+  for (std::size_t i = 0; i < fig.panels.size(); ++i) draw_panel(gr, fig, fig.panels[i], layout[i]);
   if (!fig.title.empty())
     put_text(gr, fig, 0.5 * fig.width, 0.5 * title_band(fig), fig.title, 1.5);
 }
 
 // ---------------------------------------------------------------- output ---
 
-bool looks_like_png(const std::string& file) {
-  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+// A complete PNG starts with the signature and ends with the IEND chunk;
+// checking both catches a file cut short (e.g. by a full disk).
+bool is_complete_png(const std::string& file) {
+  static constexpr unsigned char kHead[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  static constexpr unsigned char kTail[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
   std::ifstream in(file, std::ios::binary);
-  char head[8] = {};
+  char head[8] = {}, tail[12] = {};
   if (!in.read(head, sizeof head)) return false;
-  return std::memcmp(head, kSignature, sizeof head) == 0;
+  if (!in.seekg(-12, std::ios::end) || !in.read(tail, sizeof tail)) return false;
+  return std::memcmp(head, kHead, sizeof head) == 0 && std::memcmp(tail, kTail, sizeof tail) == 0;
 }
 
 // Creates an empty, uniquely named file next to path (same directory, so the
@@ -451,7 +654,7 @@ std::string make_temp_beside(const std::string& path) {
 void write_atomically(mglGraph& gr, const std::string& path) {
   const std::string tmp = make_temp_beside(path);
   gr.WritePNG(tmp.c_str(), "", false);
-  if (!looks_like_png(tmp)) {
+  if (!is_complete_png(tmp)) {
     std::remove(tmp.c_str());
     const char* msg = gr.Message();
     fail(path, std::string("MathGL did not write a PNG") + (msg && *msg ? ": " + std::string(msg) : ""));
@@ -467,6 +670,10 @@ void write_atomically(mglGraph& gr, const std::string& path) {
 
 void write_png(const Figure& fig, const std::string& path) {
   check_figure(fig, path);
+  // MathGL keeps process-wide state (default font, message buffer) and does
+  // not document mglGraph as safe to use from several threads at once.
+  static std::mutex mathgl;
+  const std::lock_guard<std::mutex> lock(mathgl);
   mglGraph gr(0, fig.width, fig.height);
   render(gr, fig);
   write_atomically(gr, path);

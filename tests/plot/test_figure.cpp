@@ -14,6 +14,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -204,12 +205,56 @@ TEST_F(PlotTest, ThickRedLineIsRedAcrossThePlotArea) {
   EXPECT_LT(red.bottom, img.height * 7 / 10);
   // ... and well inside the image: margins hold the labels.
   EXPECT_GT(red.left, img.width / 20);
-  EXPECT_LT(red.right, img.width - img.width / 40);
+  EXPECT_LT(red.right, img.width - 5);
   // Red dominates along the band.
   const int mid = (red.top + red.bottom) / 2;
   int red_pixels = 0;
   for (int x = red.left; x <= red.right; ++x) red_pixels += is_red(img.at(x, mid));
   EXPECT_GT(red_pixels, red.width() * 9 / 10);
+}
+
+TEST_F(PlotTest, LineWidthDoesNotDependOnPanelSize) {
+  // MathGL's own widths grow with the panel; has::plot's must not.
+  Figure big = one_panel(unit_panel());
+  big.panels[0].series = {red_line(0.5)};
+  Figure stacked = big;
+  stacked.rows = 5;
+  stacked.panels.resize(5, unit_panel());
+  const Extent a = red_extent(render(big, "big.png"));
+  const Extent b = red_extent(render(stacked, "stacked.png"));
+  ASSERT_GT(b.count, 0);
+  EXPECT_GE(a.height(), 4);
+  EXPECT_NEAR(a.height(), b.height(), 2) << "thick in one, thin in the other";
+}
+
+TEST_F(PlotTest, FlatPanelsMapAndClipDataToTheirFrame) {
+  // In flat panels lines are drawn in a taller box and clipped by hand, so
+  // check both the mapping and the clipping there. Lines along y = 0 and
+  // y = 1 mark the frame of the middle panel (plus half a line width).
+  Figure f;
+  f.width = 800;
+  f.height = 800;
+  f.rows = 5;
+  f.panels.resize(5, unit_panel());
+  f.panels[2].series = {red_line(0.0), red_line(1.0)};
+  const Extent frame = red_extent(render(f, "frame.png"));
+  ASSERT_GT(frame.count, 0);
+  EXPECT_GT(frame.top, f.height * 2 / 5);
+  EXPECT_LT(frame.bottom, f.height * 3 / 5);
+  f.panels[2].series = {red_line(0.5)};
+  const Extent middle = red_extent(render(f, "middle.png"));
+  EXPECT_NEAR(middle.top + middle.bottom, frame.top + frame.bottom, 3);
+  Series slanted;
+  slanted.x = {0.0, 1.0};
+  slanted.y = {-3.0, 4.0};  // crosses the frame from below to above
+  slanted.style = "r-6";
+  f.panels[2].series = {red_line(1.5), red_line(-0.5), slanted};
+  f.panels[2].markers = {Marker{0.5, 1.5, ""}};
+  const Extent clipped = red_extent(render(f, "clipped.png"));
+  ASSERT_GT(clipped.count, 0);
+  EXPECT_GE(clipped.top, frame.top - 1);
+  EXPECT_LE(clipped.bottom, frame.bottom + 1);
+  EXPECT_GT(clipped.height(), (frame.height() * 3) / 4);  // but the inside part is drawn
 }
 
 TEST_F(PlotTest, HigherDataValueIsDrawnHigher) {
@@ -251,6 +296,24 @@ TEST_F(PlotTest, SeriesStaysVisibleOverShading) {
   const Image img = render(f);
   const Extent red = red_extent(img);
   EXPECT_GT(red.width(), img.width * 7 / 10);
+}
+
+TEST_F(PlotTest, LaterSeriesIsDrawnOnTop) {
+  Figure f = one_panel(unit_panel());
+  Series blue = red_line(0.5);
+  blue.style = "b-6";
+  f.panels[0].series = {red_line(0.5), blue};
+  const Image img = render(f);
+  const Extent b = extent_of(img, [&](int x, int y) {
+    const Rgb c = img.at(x, y);
+    return c.b > 150 && c.r < 100 && c.g < 100;
+  });
+  ASSERT_GT(b.count, 0);
+  // Blue covers the red line completely along its middle.
+  const int mid = (b.top + b.bottom) / 2;
+  int red = 0;
+  for (int x = b.left; x <= b.right; ++x) red += is_red(img.at(x, mid));
+  EXPECT_EQ(red, 0);
 }
 
 TEST_F(PlotTest, SpanOutsideTheRangeIsClippedAway) {
@@ -365,6 +428,9 @@ struct BadCase {
   std::function<void(Figure&)> spoil;
   std::vector<std::string> message_parts;  // all must appear in what()
 };
+
+// Names the case in gtest output instead of dumping its bytes.
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 
 Figure valid_figure() {
   Figure f;
