@@ -73,7 +73,6 @@ plot::Panel course(const PlanOutcome& p, int count, const std::string& title,
                    const std::string& y_label, Value value) {
   plot::Panel panel;
   panel.title = title;
-  panel.x_label = "t [s]";
   panel.y_label = y_label;
   panel.legend = false;
   panel.shaded = pneumatic_spans(p);
@@ -121,6 +120,8 @@ void draw_time_courses(const std::vector<ReproducedRun>& runs, const std::string
     fig.panels.push_back(columns[0][row]);
     fig.panels.push_back(columns[1][row]);
   }
+  // The time axis is shared: label it on the bottom row only, so the frames keep room.
+  fig.panels[8].x_label = fig.panels[9].x_label = "t [s]";
   // Fixed ranges for the controls, as in the paper, so that flat lines read as such.
   for (int row = 2; row < 5; ++row) {
     for (int col = 0; col < 2; ++col) {

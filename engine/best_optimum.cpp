@@ -74,7 +74,10 @@ void run_starts(const DynamicsModel& dynamics, const OptimalControlProblem& prob
     IlqgResult r = solve_with_continuation(dynamics, problem, law, width, options, start, &iterations);
     const bool cancelled = r.termination == IlqgTermination::kCancelled;
     outcome->consider(start.label, std::move(r), iterations);
-    if (cancelled) return;
+    if (cancelled) {
+      outcome->result.cancelled = true;
+      return;
+    }
   }
 }
 
@@ -90,6 +93,7 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
     IlqgResult r = solve_ilqg(*copy, problem, std::vector<Control>(problem.horizon, Control::Zero()),
                               options.ilqg);
     const int iterations = r.iterations;
+    outcome.result.cancelled = r.termination == IlqgTermination::kCancelled;
     outcome.consider("zero", std::move(r), iterations);
   } else {
     std::vector<Start> starts = basic_starts(problem, options);
@@ -101,6 +105,10 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
         EscapeOptions basic = options;
         basic.cross_warm_starts = false;
         const PlanResult sibling_plan = plan_best(dynamics, sibling, law, width, basic);
+        if (sibling_plan.cancelled) {
+          outcome.result = sibling_plan;
+          return std::move(outcome.result);
+        }
         std::vector<Control> projected;
         for (const Control& u : sibling_plan.best.plan.controls) projected.push_back(apply_mask(problem.actuators, u));
         starts.push_back({"from " + std::string(to_string(other)), std::move(projected), false});

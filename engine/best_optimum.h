@@ -43,6 +43,7 @@ struct PlanResult {
   std::string best_start;
   std::vector<StartReport> starts;
   double total_ms = 0.0;         // every start included
+  bool cancelled = false;        // a start was cancelled (options.ilqg.cancel): incomplete
 };
 
 // `dynamics` carries the requested slack law (law, width); copies are made per start.

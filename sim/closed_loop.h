@@ -1,0 +1,68 @@
+// Running a plan on the MuJoCo plant (the MJCF with its callbacks), in one of the
+// three run modes, with an optional disturbance and an optional model mismatch (the
+// simulated plant's parameters differ from the planner's).
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "engine/dynamics_model.h"
+#include "engine/ilqg.h"
+#include "engine/problem.h"
+#include "engine/trajectory.h"
+#include "model/reference_dynamics.h"
+#include "sim/disturbance.h"
+#include "sim/run_mode.h"
+
+namespace has {
+
+struct ClosedLoopSettings {
+  RunMode mode = RunMode::kFeedback;
+  double duration_s = 1.5;      // may exceed the plan: see run_closed_loop
+  int replan_every = 1;         // MPC: re-plan every this many control steps
+  // MPC horizon: the task's end (the plan's horizon) while it is at least this far
+  // ahead, then this far ahead, receding. A reaching task keeps its deadline, and the
+  // joint is held at the target afterwards.
+  double mpc_min_horizon_s = 0.5;
+  IlqgOptions mpc_ilqg = [] {   // MPC: each warm-started re-plan is a short solve
+    IlqgOptions o;
+    o.max_iterations = 25;
+    o.cost_tolerance = 1e-6;
+    return o;
+  }();
+  Disturbance disturbance;
+  std::optional<PlantParameters> plant;  // the simulated plant; default: the model's own
+};
+
+struct ExecutedStep {
+  double t = 0.0;
+  State x;                 // state at t
+  Control u;               // control applied over [t, t + dt)
+  JointTorques torques;    // at x
+  double disturbance = 0.0;
+};
+
+struct ClosedLoopResult {
+  std::vector<ExecutedStep> steps;
+  State final_state;
+  double final_time = 0.0;
+  int replans = 0;          // MPC re-plans
+  double replan_ms_mean = 0.0, replan_ms_max = 0.0;
+};
+
+// Called after each control step with the simulation data (for rendering).
+using StepObserver = std::function<void(const mjData*, const ExecutedStep&)>;
+
+// Simulates `duration_s` at the plan's dt, starting from problem.x0. Past the plan's
+// horizon, open loop holds the last control and the feedback policy its last gain
+// around the final planned state; MPC keeps re-planning. MPC plans with `planner`
+// (the planner's model, which may differ from the simulated plant).
+ClosedLoopResult run_closed_loop(const mjModel* model, const OptimalControlProblem& problem,
+                                 const Trajectory& plan, DynamicsModel& planner,
+                                 const ClosedLoopSettings& settings,
+                                 const StepObserver& observer = {});
+
+}  // namespace has

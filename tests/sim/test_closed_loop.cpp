@@ -1,0 +1,113 @@
+// Running plans on the MuJoCo plant: the three run modes, disturbances, mismatch.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/analytic_dynamics.h"
+#include "engine/best_optimum.h"
+#include "model/ankle_model.h"
+#include "sim/closed_loop.h"
+
+namespace has {
+namespace {
+
+// The paper's Case 1 with the hybrid, planned on the MuJoCo scheme so that the
+// undisturbed simulation replays the plan exactly.
+struct CaseOne {
+  ModelPtr model = load_ankle_model(default_model_path());
+  AnalyticDynamics planner{read_plant_parameters(model.get()), DiscreteScheme::kMujocoEuler, 0.01};
+  OptimalControlProblem problem = [] {
+    OptimalControlProblem p;
+    p.x0 = State(-0.7, 0.0, 0.0, 0.0, 0.0);
+    p.cost.Wx = State(100, 20, 0, 0, 0);
+    p.cost.Wu = Control(0.1, 0.1, 1e-4);
+    return p;
+  }();
+  Trajectory plan = plan_best(planner, problem, SlackLaw::kHard, 0.01).best.plan;
+
+  ClosedLoopResult run(RunMode mode, const Disturbance& disturbance, double duration = 1.5) {
+    ClosedLoopSettings settings;
+    settings.mode = mode;
+    settings.duration_s = duration;
+    settings.disturbance = disturbance;
+    return run_closed_loop(model.get(), problem, plan, planner, settings);
+  }
+};
+
+// A push of 5 N m for 50 ms at t = 0.5 s: 0.25 N m s, a quarter of a rad/s.
+const Disturbance kPush{Disturbance::Kind::kImpulse, 0.5, 5.0, 0.05};
+
+TEST(Disturbance, ImpulseAndStepAreOnWhenTheySayTheyAre) {
+  EXPECT_EQ(kPush.torque_at(0.49), 0.0);
+  EXPECT_EQ(kPush.torque_at(0.50), 5.0);
+  EXPECT_EQ(kPush.torque_at(0.54), 5.0);
+  EXPECT_EQ(kPush.torque_at(0.55), 0.0);  // 5 steps of 10 ms: 0.50 .. 0.54
+  const Disturbance step{Disturbance::Kind::kStep, 1.0, -2.0, 0.0};
+  EXPECT_EQ(step.torque_at(0.99), 0.0);
+  EXPECT_EQ(step.torque_at(3.0), -2.0);
+}
+
+TEST(ClosedLoop, UndisturbedOpenLoopReplaysThePlan) {
+  CaseOne c;
+  const ClosedLoopResult r = c.run(RunMode::kOpenLoop, {});
+  ASSERT_EQ(r.steps.size(), 150u);
+  for (int k = 0; k < 150; ++k) {
+    EXPECT_LT((r.steps[k].x - c.plan.states[k]).cwiseAbs().maxCoeff(), 1e-9) << k;
+    EXPECT_EQ(r.steps[k].u, c.plan.controls[k]);
+  }
+  EXPECT_LT((r.final_state - c.plan.states.back()).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(ClosedLoop, FeedbackAndMpcRecoverFromAPushThatLeavesOpenLoopFarOff) {
+  CaseOne c;
+  const State open = c.run(RunMode::kOpenLoop, kPush).final_state;
+  const State feedback = c.run(RunMode::kFeedback, kPush).final_state;
+  const ClosedLoopResult mpc = c.run(RunMode::kMpc, kPush);
+  EXPECT_GT(std::abs(open[kTheta]), 0.1);  // measured 0.152 rad
+  EXPECT_LT(std::abs(feedback[kTheta]), 0.01);
+  EXPECT_LT(std::abs(feedback[kOmega]), 0.05);
+  EXPECT_LT(std::abs(mpc.final_state[kTheta]), 0.01);
+  EXPECT_LT(std::abs(mpc.final_state[kOmega]), 0.1);
+  EXPECT_EQ(mpc.replans, 150);
+}
+
+TEST(ClosedLoop, MpcHoldsTheTargetAfterTheDeadline) {
+  CaseOne c;
+  const State open = c.run(RunMode::kOpenLoop, kPush, 4.0).final_state;
+  const State mpc = c.run(RunMode::kMpc, kPush, 4.0).final_state;
+  EXPECT_GT(std::abs(open[kTheta]) + std::abs(open[kOmega]), 0.1);  // still swinging
+  EXPECT_LT(std::abs(mpc[kTheta]), 1e-3);
+  EXPECT_LT(std::abs(mpc[kOmega]), 1e-3);
+}
+
+TEST(ClosedLoop, MismatchedPlantDiffersAndFeedbackCompensates) {
+  CaseOne c;
+  PlantParameters off = read_plant_parameters(c.model.get());
+  off.alpha *= 0.8;
+  off.Lp *= 1.2;
+  ClosedLoopSettings settings;
+  settings.plant = off;
+  settings.mode = RunMode::kOpenLoop;
+  const State open = run_closed_loop(c.model.get(), c.problem, c.plan, c.planner, settings).final_state;
+  settings.mode = RunMode::kFeedback;
+  const State closed = run_closed_loop(c.model.get(), c.problem, c.plan, c.planner, settings).final_state;
+  const auto error = [](const State& x) { return 100 * x[kTheta] * x[kTheta] + 20 * x[kOmega] * x[kOmega]; };
+  EXPECT_LE(error(closed), error(open));
+  // The caller's model is never changed by the simulation.
+  EXPECT_DOUBLE_EQ(read_plant_parameters(c.model.get()).alpha, 100.0);
+}
+
+TEST(ClosedLoop, MaskedControlsStayZeroInEveryMode) {
+  CaseOne c;
+  c.problem.actuators = ActuatorSet::kMotorOnly;
+  c.plan = plan_best(c.planner, c.problem, SlackLaw::kHard, 0.01).best.plan;
+  for (RunMode mode : {RunMode::kOpenLoop, RunMode::kFeedback, RunMode::kMpc}) {
+    for (const ExecutedStep& s : c.run(mode, kPush).steps) {
+      EXPECT_EQ(s.u[kValve1], 0.0);
+      EXPECT_EQ(s.u[kValve2], 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace has
