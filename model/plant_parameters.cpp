@@ -8,6 +8,41 @@ namespace has {
 
 PlantParameters paper_parameters() { return PlantParameters{}; }
 
+namespace {
+using Member = double PlantParameters::*;
+const std::vector<std::pair<std::string_view, Member>>& named_members() {
+  static const std::vector<std::pair<std::string_view, Member>> members = {
+      {"Lp", &PlantParameters::Lp},       {"Rp", &PlantParameters::Rp},
+      {"alpha", &PlantParameters::alpha}, {"beta", &PlantParameters::beta},
+      {"gamma", &PlantParameters::gamma}, {"keps", &PlantParameters::keps},
+      {"r", &PlantParameters::r},         {"L0", &PlantParameters::L0},
+      {"slack_width", &PlantParameters::slack_width},
+      {"Lm", &PlantParameters::Lm},       {"Rm", &PlantParameters::Rm},
+      {"vc", &PlantParameters::vc},       {"ki", &PlantParameters::ki},
+      {"tau_m_max", &PlantParameters::tau_m_max},
+      {"I", &PlantParameters::I},         {"mu", &PlantParameters::mu},
+      {"m", &PlantParameters::m},         {"s", &PlantParameters::s},
+      {"g", &PlantParameters::g}};
+  return members;
+}
+}  // namespace
+
+double* parameter_by_name(PlantParameters& p, std::string_view name) {
+  for (const auto& [key, member] : named_members()) {
+    if (key == name) return &(p.*member);
+  }
+  return nullptr;
+}
+
+const std::vector<std::string_view>& parameter_names() {
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> out;
+    for (const auto& entry : named_members()) out.push_back(entry.first);
+    return out;
+  }();
+  return names;
+}
+
 std::string check_plant_parameters(const PlantParameters& p) {
   const std::vector<std::pair<const char*, double>> finite = {
       {"Lp", p.Lp}, {"Rp", p.Rp},   {"alpha", p.alpha}, {"beta", p.beta}, {"gamma", p.gamma},

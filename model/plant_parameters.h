@@ -6,6 +6,8 @@
 
 #include <limits>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace has {
 
@@ -42,6 +44,12 @@ struct PlantParameters {
   double s = 0.25;      // joint axis to centre of mass
   double g = 9.81;      // gravity (not in Table I)
 };
+
+// The parameters by their names in Table I and docs ("Lp", "alpha", "tau_m_max", ...),
+// for scenario overrides and the studio's editor. Null for an unknown name.
+double* parameter_by_name(PlantParameters& p, std::string_view name);
+// Every name parameter_by_name knows, in Table I order.
+const std::vector<std::string_view>& parameter_names();
 
 // The parameters of Table I with the defaults of docs/model.md.
 PlantParameters paper_parameters();

@@ -9,8 +9,8 @@
 namespace has {
 namespace {
 
-// Longer plans are almost certainly a typo in dt or horizon_s, and would allocate
-// gigabytes of Jacobians before the planner noticed.
+// Far beyond any plan this tool makes (the paper's has 150 steps): a longer one is
+// almost certainly a typo in dt or horizon_s, better reported than planned.
 constexpr double kMaxSteps = 100000;
 constexpr double kStepTolerance = 1e-9;  // relative, on horizon_s
 
@@ -26,8 +26,9 @@ std::string field(const char* name) { return std::string("field \"") + name + "\
 template <int N>
 std::string check_finite(const char* name, const Eigen::Matrix<double, N, 1>& v) {
   for (int k = 0; k < N; ++k) {
-    if (!std::isfinite(v[k]))
+    if (!std::isfinite(v[k])) {
       return field(name) + "element " + std::to_string(k) + " is not finite";
+    }
   }
   return {};
 }
@@ -59,7 +60,7 @@ std::string check_horizon(double horizon_s, double dt) {
   const double steps = horizon_s / dt;
   if (steps > kMaxSteps + 0.5) {
     return field("horizon_s") + number(horizon_s) + " s at dt = " + number(dt) + " is " +
-           number(std::round(steps)) + " steps; at most 100000 are allowed";
+           number(std::round(steps)) + " steps; at most " + number(kMaxSteps) + " are allowed";
   }
   if (std::abs(horizon_s - std::round(steps) * dt) > kStepTolerance * horizon_s) {
     return field("horizon_s") + number(horizon_s) +
@@ -117,6 +118,7 @@ std::string check_scenario(const Scenario& s) {
         check_horizon(s.horizon_s, s.dt), check_pressures(s.x0)}) {
     if (!problem.empty()) return problem;
   }
+  if (std::string problem = check_run_settings(s.run); !problem.empty()) return problem;
   if (s.backend == Backend::kMujoco && s.scheme != DiscreteScheme::kMujocoEuler) {
     return field("scheme") + "\"" + std::string(to_string(s.scheme)) +
            "\" is not possible with backend \"mujoco\": MuJoCo integrates with its own "
@@ -130,7 +132,7 @@ bool same_scenario(const Scenario& a, const Scenario& b) {
          same_bits(a.x_des, b.x_des) && same_bits(a.Wx, b.Wx) && same_bits(a.Wu, b.Wu) &&
          same_bits(a.horizon_s, b.horizon_s) && same_bits(a.dt, b.dt) &&
          a.actuators == b.actuators && a.slack == b.slack && a.backend == b.backend &&
-         a.scheme == b.scheme;
+         a.scheme == b.scheme && same_run_settings(a.run, b.run);
 }
 
 }  // namespace has

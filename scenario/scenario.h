@@ -10,6 +10,7 @@
 #include "model/plant_parameters.h"
 #include "model/plant_types.h"
 #include "model/reference_dynamics.h"
+#include "scenario/run_settings.h"
 
 namespace has {
 
@@ -53,6 +54,9 @@ struct Scenario {
   // The analytic back-end may use either scheme; the MuJoCo back-end integrates with
   // MuJoCo's own, so it needs kMujocoEuler (the parser sets it when "scheme" is absent).
   DiscreteScheme scheme = DiscreteScheme::kExplicitEuler;
+  // How record, screenshot and the studio run the plan (keys run_mode, duration_s,
+  // replan_every, disturbance, plant, width, height, fps, time_s).
+  RunSettings run;
 
   int horizon_steps() const;  // round(horizon_s / dt)
 };

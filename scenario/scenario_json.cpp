@@ -29,6 +29,9 @@ constexpr std::array kActuatorSets = {ActuatorSet::kHybrid, ActuatorSet::kMotorO
 constexpr std::array kSlackLaws = {SlackLaw::kHard, SlackLaw::kSmooth};
 constexpr std::array kBackends = {Backend::kAnalytic, Backend::kMujoco};
 constexpr std::array kSchemes = {DiscreteScheme::kExplicitEuler, DiscreteScheme::kMujocoEuler};
+constexpr std::array kRunModes = {RunMode::kOpenLoop, RunMode::kFeedback, RunMode::kMpc};
+constexpr std::array kDisturbanceKinds = {Disturbance::Kind::kNone, Disturbance::Kind::kImpulse,
+                                          Disturbance::Kind::kStep};
 
 // The file spelling of every enum value, one overload set for read_enum and the
 // writers. The model has no names for SlackLaw, so they are defined here.
@@ -36,6 +39,8 @@ std::string_view name_of(ActuatorSet v) { return to_string(v); }
 std::string_view name_of(SlackLaw v) { return v == SlackLaw::kHard ? "hard" : "smooth"; }
 std::string_view name_of(Backend v) { return to_string(v); }
 std::string_view name_of(DiscreteScheme v) { return to_string(v); }
+std::string_view name_of(RunMode v) { return to_string(v); }
+std::string_view name_of(Disturbance::Kind v) { return to_string(v); }
 
 const std::string& read_string(const Json& v) {
   if (!v.is_string()) throw BadValue(std::string("expected a string, got ") + v.type_name());
@@ -45,6 +50,15 @@ const std::string& read_string(const Json& v) {
 double read_number(const Json& v) {
   if (!v.is_number()) throw BadValue(std::string("expected a number, got ") + v.type_name());
   return v.get<double>();
+}
+
+int read_integer(const Json& v) {
+  if (!v.is_number_integer()) throw BadValue(std::string("expected a whole number, got ") + v.type_name());
+  return v.get<int>();
+}
+
+void expect_object(const Json& v, const char* what) {
+  if (!v.is_object()) throw BadValue(std::string("expected an object of ") + what + ", got " + v.type_name());
 }
 
 template <int N>
@@ -86,6 +100,28 @@ Json write_string(const std::string& text) {
   return out;
 }
 
+Disturbance read_disturbance(const Json& v);
+
+// "plant": {"alpha": 80.0, ...}: names and values are checked by check_run_settings.
+std::vector<std::pair<std::string, double>> read_plant(const Json& v) {
+  expect_object(v, "plant parameters, e.g. {\"alpha\": 80}");
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& item : v.items()) {
+    try {
+      out.emplace_back(item.key(), read_number(item.value()));
+    } catch (const BadValue& e) {
+      throw BadValue("parameter \"" + item.key() + "\": " + e.what());
+    }
+  }
+  return out;
+}
+
+Json write_plant(const std::vector<std::pair<std::string, double>>& plant) {
+  Json out = Json::object();
+  for (const auto& [name, value] : plant) out[name] = value;
+  return out;
+}
+
 template <class E>
 Json write_enum(E value) {
   return std::string(name_of(value));
@@ -106,7 +142,7 @@ struct Field {
 };
 
 // The schema, in file order.
-const std::array<Field, 12> kFields = {{
+const std::array<Field, 21> kFields = {{
     {"name", [](const Json& v, Scenario* s) { s->name = read_string(v); },
      [](const Scenario& s) { return write_string(s.name); }},
     {"model", [](const Json& v, Scenario* s) { s->model = read_string(v); },
@@ -131,7 +167,45 @@ const std::array<Field, 12> kFields = {{
      [](const Scenario& s) { return write_enum(s.backend); }},
     {"scheme", [](const Json& v, Scenario* s) { s->scheme = read_enum(v, kSchemes); },
      [](const Scenario& s) { return write_enum(s.scheme); }},
+    {"run_mode", [](const Json& v, Scenario* s) { s->run.mode = read_enum(v, kRunModes); },
+     [](const Scenario& s) { return write_enum(s.run.mode); }},
+    {"duration_s", [](const Json& v, Scenario* s) { s->run.duration_s = read_number(v); },
+     [](const Scenario& s) { return Json(s.run.duration_s); }},
+    {"replan_every", [](const Json& v, Scenario* s) { s->run.replan_every = read_integer(v); },
+     [](const Scenario& s) { return Json(s.run.replan_every); }},
+    {"disturbance", [](const Json& v, Scenario* s) { s->run.disturbance = read_disturbance(v); },
+     [](const Scenario& s) {
+       const Disturbance& d = s.run.disturbance;
+       return Json{{"kind", write_enum(d.kind)}, {"time_s", d.time_s}, {"torque", d.torque},
+                   {"duration_s", d.duration_s}};
+     }},
+    {"plant", [](const Json& v, Scenario* s) { s->run.plant = read_plant(v); },
+     [](const Scenario& s) { return write_plant(s.run.plant); }},
+    {"width", [](const Json& v, Scenario* s) { s->run.width = read_integer(v); },
+     [](const Scenario& s) { return Json(s.run.width); }},
+    {"height", [](const Json& v, Scenario* s) { s->run.height = read_integer(v); },
+     [](const Scenario& s) { return Json(s.run.height); }},
+    {"fps", [](const Json& v, Scenario* s) { s->run.fps = read_number(v); },
+     [](const Scenario& s) { return Json(s.run.fps); }},
+    {"time_s", [](const Json& v, Scenario* s) { s->run.time_s = read_number(v); },
+     [](const Scenario& s) { return Json(s.run.time_s); }},
 }};
+
+// "disturbance": {"kind": "impulse", "time_s": 0.5, "torque": 5, "duration_s": 0.05};
+// absent keys keep their defaults, unknown ones are refused.
+Disturbance read_disturbance(const Json& v) {
+  expect_object(v, "kind, time_s, torque, duration_s");
+  Disturbance d;
+  for (const auto& item : v.items()) {
+    const std::string& key = item.key();
+    if (key == "kind") d.kind = read_enum(item.value(), kDisturbanceKinds);
+    else if (key == "time_s") d.time_s = read_number(item.value());
+    else if (key == "torque") d.torque = read_number(item.value());
+    else if (key == "duration_s") d.duration_s = read_number(item.value());
+    else throw BadValue("unknown key \"" + key + "\"; known keys: kind, time_s, torque, duration_s");
+  }
+  return d;
+}
 
 std::string known_keys() {
   std::string keys;

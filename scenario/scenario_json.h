@@ -2,7 +2,10 @@
 //   name, model (strings), x0, x_des, Wx (arrays of 5 numbers), Wu (3 numbers, in the
 //   order vv1, vv2, vm), horizon_s, dt (numbers), actuators ("hybrid" | "motor" |
 //   "pneumatic"), slack ("hard" | "smooth"), backend ("analytic" | "mujoco"),
-//   scheme ("euler" | "mujoco").
+//   scheme ("euler" | "mujoco"); and for running the plan (scenario/run_settings.h):
+//   run_mode ("open_loop" | "feedback" | "mpc"), duration_s, replan_every, disturbance
+//   ({kind: "none" | "impulse" | "step", time_s, torque, duration_s}), plant ({name:
+//   value} overrides of the simulated plant), width, height, fps, time_s.
 // Every key is optional and defaults to the Scenario default, except that "scheme"
 // defaults to "mujoco" when backend is "mujoco". Unknown and repeated keys are errors,
 // so a misspelt key is never silently ignored.

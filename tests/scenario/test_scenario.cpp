@@ -287,12 +287,14 @@ TEST(ScenarioJson, EveryKeyIsWrittenInOrderWithTwoSpaceIndent) {
       << text;
   std::size_t at = 0;
   for (const char* key : {"name", "model", "x0", "x_des", "Wx", "Wu", "horizon_s", "dt",
-                          "actuators", "slack", "backend", "scheme"}) {
+                          "actuators", "slack", "backend", "scheme", "run_mode", "duration_s",
+                          "replan_every", "disturbance", "plant", "width", "height", "fps",
+                          "time_s"}) {
     const std::size_t found = text.find(std::string("\n  \"") + key + "\": ", at);
     ASSERT_NE(found, std::string::npos) << key << " missing or out of order in\n" << text;
     at = found;
   }
-  EXPECT_NE(text.find("\"scheme\": \"euler\"\n}\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"time_s\": 0.0\n}\n"), std::string::npos) << text;
 }
 
 TEST(ScenarioJson, InvalidUtf8IsRefusedWithTheField) {

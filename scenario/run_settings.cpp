@@ -1,0 +1,75 @@
+#include "scenario/run_settings.h"
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+namespace has {
+namespace {
+
+std::string field(const std::string& name) { return "field \"" + name + "\": "; }
+
+bool whole_even_in(int v, int lo, int hi) { return v >= lo && v <= hi && v % 2 == 0; }
+
+std::string check_disturbance(const Disturbance& d) {
+  if (!std::isfinite(d.time_s) || d.time_s < 0.0) return field("disturbance") + "time_s must be >= 0";
+  if (!std::isfinite(d.torque)) return field("disturbance") + "torque must be finite";
+  if (!std::isfinite(d.duration_s) || !(d.duration_s > 0.0))
+    return field("disturbance") + "duration_s must be > 0";
+  return {};
+}
+
+std::string check_plant(const std::vector<std::pair<std::string, double>>& plant) {
+  PlantParameters probe = paper_parameters();
+  for (const auto& [name, value] : plant) {
+    double* slot = parameter_by_name(probe, name);
+    if (!slot) return field("plant") + "unknown parameter \"" + name + "\"";
+    if (!std::isfinite(value) && name != "tau_m_max") return field("plant") + name + " is not finite";
+    *slot = value;
+  }
+  const std::string problem = check_plant_parameters(probe);
+  return problem.empty() ? std::string() : field("plant") + problem;
+}
+
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+}  // namespace
+
+PlantParameters simulated_plant(const PlantParameters& base, const RunSettings& run) {
+  PlantParameters p = base;
+  for (const auto& [name, value] : run.plant) {
+    if (double* slot = parameter_by_name(p, name)) *slot = value;
+  }
+  return p;
+}
+
+std::string check_run_settings(const RunSettings& run) {
+  if (!std::isfinite(run.duration_s) || !(run.duration_s > 0.0) || run.duration_s > 3600.0)
+    return field("duration_s") + "must be in (0, 3600] seconds";
+  if (run.replan_every < 1) return field("replan_every") + "must be >= 1";
+  if (std::string problem = check_disturbance(run.disturbance); !problem.empty()) return problem;
+  if (std::string problem = check_plant(run.plant); !problem.empty()) return problem;
+  if (!whole_even_in(run.width, 16, 1920)) return field("width") + "must be even, in [16, 1920]";
+  if (!whole_even_in(run.height, 16, 1080)) return field("height") + "must be even, in [16, 1080]";
+  if (!std::isfinite(run.fps) || !(run.fps > 0.0) || run.fps > 240.0)
+    return field("fps") + "must be in (0, 240]";
+  if (!std::isfinite(run.time_s) || run.time_s < 0.0) return field("time_s") + "must be >= 0";
+  return {};
+}
+
+bool same_run_settings(const RunSettings& a, const RunSettings& b) {
+  if (a.plant.size() != b.plant.size()) return false;
+  for (size_t k = 0; k < a.plant.size(); ++k) {
+    if (a.plant[k].first != b.plant[k].first || !same_bits(a.plant[k].second, b.plant[k].second)) return false;
+  }
+  const Disturbance &p = a.disturbance, &q = b.disturbance;
+  return a.mode == b.mode && same_bits(a.duration_s, b.duration_s) &&
+         a.replan_every == b.replan_every && p.kind == q.kind && same_bits(p.time_s, q.time_s) &&
+         same_bits(p.torque, q.torque) && same_bits(p.duration_s, q.duration_s) &&
+         a.width == b.width && a.height == b.height && same_bits(a.fps, b.fps) &&
+         same_bits(a.time_s, b.time_s);
+}
+
+}  // namespace has
