@@ -4,10 +4,12 @@ add_library(has_app STATIC
   output_files.cpp
   plan_files.cpp
   planning.cpp
+  record.cpp
   reproduce.cpp
-  reproduce_figures.cpp)
+  reproduce_figures.cpp
+  trajectory_csv.cpp)
 target_include_directories(has_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(has_app PUBLIC has_engine has_scenario has_plot PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(has_app PUBLIC has_engine has_sim has_scenario has_plot has_render PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(has_app PRIVATE ${HAS_WARNINGS})
 
 add_executable(hybrid-studio main.cpp)

@@ -1,6 +1,8 @@
 // hybrid-studio: the command line of Hybrid Actuator Studio.
 //   hybrid-studio plan SCENARIO.json --out DIR   one problem: DIR/summary.json, DIR/trajectory.csv
 //   hybrid-studio reproduce --out DIR            the paper's six runs, Table III, Fig. 3, Fig. 4
+//   hybrid-studio record SCENARIO.json --out FILE.mp4      a video of the plan run on the plant
+//   hybrid-studio screenshot SCENARIO.json --out FILE.png  a still of the scene
 // Every failure prints one line naming the problem and exits non-zero.
 #include <CLI/CLI.hpp>
 
@@ -10,6 +12,7 @@
 #include "app/output_files.h"
 #include "app/plan_files.h"
 #include "app/planning.h"
+#include "app/record.h"
 #include "app/reproduce.h"
 #include "scenario/scenario_json.h"
 
@@ -17,6 +20,7 @@ namespace {
 
 int plan_command(const std::string& scenario_path, const std::string& out, bool single_start) {
   const has::Scenario scenario = has::load_scenario(scenario_path);
+  has::ensure_output_folder(out);  // before the solve, so a bad folder fails at once
   const has::ModelPtr m = has::load_scenario_model(scenario);
   has::EscapeOptions escape;
   escape.enabled = !single_start;
@@ -49,9 +53,29 @@ int main(int argc, char** argv) {
   CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce the paper's experiments");
   reproduce->add_option("--out", reproduce_out, "Output folder")->required();
 
+  std::string record_scenario, record_out;
+  CLI::App* record = app.add_subcommand("record", "Record an MP4 of a scenario run on the plant");
+  record->add_option("scenario", record_scenario, "Scenario JSON file")->required();
+  record->add_option("--out", record_out, "Output video (.mp4); the trajectory goes beside it as .csv")->required();
+
+  std::string shot_scenario, shot_out;
+  CLI::App* screenshot = app.add_subcommand("screenshot", "Render a still of a scenario");
+  screenshot->add_option("scenario", shot_scenario, "Scenario JSON file")->required();
+  screenshot->add_option("--out", shot_out, "Output image (.png)")->required();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*plan) return plan_command(scenario_path, plan_out, single_start);
+    if (*record) {
+      has::record_video(has::load_scenario(record_scenario), record_out, std::cerr);
+      std::printf("wrote %s\n", record_out.c_str());
+      return 0;
+    }
+    if (*screenshot) {
+      has::take_screenshot(has::load_scenario(shot_scenario), shot_out);
+      std::printf("wrote %s\n", shot_out.c_str());
+      return 0;
+    }
     if (*reproduce) {
       has::reproduce_paper(reproduce_out, std::cout);
       return 0;

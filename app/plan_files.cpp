@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/output_files.h"
+#include "app/trajectory_csv.h"
 #include "model/reference_dynamics.h"
 #include "scenario/scenario_json.h"
 
@@ -25,16 +26,6 @@ nlohmann::json starts_json(const PlanResult& result) {
                       {"termination", std::string(to_string(s.termination))}});
   }
   return starts;
-}
-
-void append_row(std::string* csv, std::initializer_list<double> values, bool controls_empty) {
-  int column = 0;
-  for (double v : values) {
-    if (column++ > 0) *csv += ',';
-    const bool control_column = column >= 7 && column <= 9;
-    if (!(controls_empty && control_column)) *csv += format_double(v);
-  }
-  *csv += '\n';
 }
 
 // The winning start's ILQG iterations over all its continuation stages.
@@ -71,18 +62,14 @@ std::string plan_summary_json(const PlanOutcome& outcome) {
 
 std::string plan_trajectory_csv(const PlanOutcome& outcome) {
   const Trajectory& plan = outcome.result.best.plan;
-  const double dt = outcome.scenario.dt;
-  std::string csv = "t,theta,omega,P1,P2,i,vv1,vv2,vm,tau_a,tau_m,h1,h2\n";
+  std::vector<TrajectoryRow> rows;
   for (int k = 0; k <= plan.horizon(); ++k) {
-    const State& x = plan.states[k];
-    const bool last = k == plan.horizon();
-    const Control u = last ? Control::Zero() : plan.controls[k];
-    const JointTorques t = joint_torques(outcome.parameters, x);
-    append_row(&csv, {k * dt, x[kTheta], x[kOmega], x[kP1], x[kP2], x[kCurrent], u[kValve1],
-                      u[kValve2], u[kMotor], t.tau_a, t.tau_m, t.h1, t.h2},
-               last);
+    TrajectoryRow row{k * outcome.scenario.dt, plan.states[k], std::nullopt,
+                      joint_torques(outcome.parameters, plan.states[k]), std::nullopt};
+    if (k < plan.horizon()) row.u = plan.controls[k];
+    rows.push_back(row);
   }
-  return csv;
+  return trajectory_csv(rows, false);
 }
 
 void write_plan_files(const PlanOutcome& outcome, const std::string& folder) {
