@@ -8,6 +8,7 @@ project(HybridActuatorStudio VERSION 0.1.0 LANGUAGES C CXX)
 #   sim/    running plans on the MuJoCo plant (open loop, feedback, MPC), disturbances
 #   scenario/ the scenario file (the task: start, target, weights, horizon, options)
 #   plot/   PNG figures of trajectories (Fig. 3, Fig. 4 style)
+#   render/ headless OSMesa pictures and ffmpeg videos of the ankle
 #   app/    the command line on top of them
 
 set(CMAKE_CXX_STANDARD 20)
