@@ -5,8 +5,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
+#include <algorithm>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/analytic_dynamics.h"
@@ -65,6 +69,67 @@ inline OptimalControlProblem paper_problem(int which, ActuatorSet set) {
   p.bounds = read_control_bounds(ankle_model());
   p.actuators = set;
   return p;
+}
+
+// A DynamicsModel that counts the steps and linearisations made through it and its
+// clones (plan_best clones per start). Used for one untimed run before a benchmark's
+// timing loop, to report how much work a solve or a plan does.
+struct CallCounts {
+  long steps = 0;
+  long linearizations = 0;
+};
+
+class CountingDynamics final : public DynamicsModel {
+ public:
+  CountingDynamics(std::unique_ptr<DynamicsModel> inner, std::shared_ptr<CallCounts> counts)
+      : inner_(std::move(inner)), counts_(std::move(counts)) {}
+  State step(const State& x, const Control& u) override {
+    ++counts_->steps;
+    return inner_->step(x, u);
+  }
+  void linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) override {
+    ++counts_->linearizations;
+    inner_->linearize(x, u, A, B);
+  }
+  double dt() const override { return inner_->dt(); }
+  void set_slack(SlackLaw law, double width) override { inner_->set_slack(law, width); }
+  std::unique_ptr<DynamicsModel> clone() const override {
+    return std::make_unique<CountingDynamics>(inner_->clone(), counts_);
+  }
+
+ private:
+  std::unique_ptr<DynamicsModel> inner_;
+  std::shared_ptr<CallCounts> counts_;
+};
+
+// Work per run in units of whole trajectories: forward passes (rollouts and line-search
+// trials, kHorizon steps each) and linearisations of the whole trajectory.
+inline void report_work(benchmark::State& state, const CallCounts& c) {
+  state.counters["fwd_passes"] = static_cast<double>(c.steps) / kHorizon;
+  state.counters["lin_passes"] = static_cast<double>(c.linearizations) / kHorizon;
+}
+
+// With --benchmark_repetitions, also report the fastest repetition: on a shared machine
+// the minimum is the least disturbed estimate (mean and median are reported anyway).
+inline benchmark::internal::Benchmark* with_min(benchmark::internal::Benchmark* b) {
+  return b->ComputeStatistics("min", [](const std::vector<double>& v) {
+    return *std::min_element(v.begin(), v.end());
+  });
+}
+
+// RegisterBenchmark with the "min" statistic.
+template <class... Args>
+benchmark::internal::Benchmark* add(const std::string& name, Args&&... args) {
+  return with_min(benchmark::RegisterBenchmark(name.c_str(), std::forward<Args>(args)...));
+}
+
+// This thread's CPU time in seconds. The hand-timed (UseManualTime) benchmarks use it
+// rather than the wall clock, so that other processes on a shared machine do not
+// inflate them; the solver's own phase timers (IlqgResult.timing) are wall time.
+inline double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 inline std::vector<Control> zero_controls() { return std::vector<Control>(kHorizon, Control::Zero()); }

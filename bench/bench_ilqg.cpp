@@ -1,24 +1,21 @@
 // ILQG on the paper's problem: one whole solve from zero controls (solve_ilqg, no
 // escape from poor optima), and the cost of one iteration.
-#include <chrono>
-
 #include "bench/bench_common.h"
 
 namespace has::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
-
 // One whole solve from zero controls, default IlqgOptions. Counters: per-solve averages
-// of the iteration count and the solver's own phase timers.
+// of the iteration count and the solver's own phase timers; fwd_passes and lin_passes
+// count the trajectories rolled out (initial rollout + line-search trials) and
+// linearised in one solve.
 void BM_Solve(benchmark::State& state, Backend b, int which, ActuatorSet set) {
   auto dynamics = make_dynamics(b);
   const OptimalControlProblem problem = paper_problem(which, set);
   const std::vector<Control> zero = zero_controls();
+  auto calls = std::make_shared<CallCounts>();
+  CountingDynamics counting(make_dynamics(b), calls);
+  solve_ilqg(counting, problem, zero);  // untimed: the work a solve does
   SolveCounters counters;
   for (auto _ : state) {
     const IlqgResult r = solve_ilqg(*dynamics, problem, zero);
@@ -26,9 +23,10 @@ void BM_Solve(benchmark::State& state, Backend b, int which, ActuatorSet set) {
     benchmark::DoNotOptimize(r.cost);
   }
   counters.report(state);
+  report_work(state, *calls);
 }
 
-// The marginal cost of one iteration inside the real solve (manual time):
+// The marginal cost of one iteration inside the real solve (manual time, thread CPU):
 //   (T(whole solve from zero) - T(same solve with max_iterations = 0)) / iterations.
 // The subtracted call is the fixed part of every solve (initial rollout, the final
 // linearisation and backward pass that give the returned gains), so what is left is
@@ -43,13 +41,13 @@ void BM_Iteration(benchmark::State& state, Backend b, int which, ActuatorSet set
   fixed_part.max_iterations = 0;
   SolveCounters counters;
   for (auto _ : state) {
-    const auto t0 = Clock::now();
+    const double t0 = thread_cpu_seconds();
     const IlqgResult r = solve_ilqg(*dynamics, problem, zero);
-    const auto t1 = Clock::now();
+    const double t1 = thread_cpu_seconds();
     const IlqgResult r0 = solve_ilqg(*dynamics, problem, zero, fixed_part);
-    const auto t2 = Clock::now();
+    const double t2 = thread_cpu_seconds();
     benchmark::DoNotOptimize(r0.cost);
-    state.SetIterationTime((seconds(t0, t1) - seconds(t1, t2)) / std::max(r.iterations, 1));
+    state.SetIterationTime(((t1 - t0) - (t2 - t1)) / std::max(r.iterations, 1));
     counters.add(r);
   }
   counters.report(state);
@@ -57,8 +55,9 @@ void BM_Iteration(benchmark::State& state, Backend b, int which, ActuatorSet set
 
 // One iteration from a converged warm start (max_iterations = 1), the same
 // differential: T(max_iterations = 1) - T(max_iterations = 0), both from the converged
-// controls. At a converged plan the line search finds no decrease and tries all its
-// steps, so this is an upper bound of an iteration's cost, not a typical one.
+// controls. At a converged plan an iteration is not a typical one: with the analytic
+// back-end the line search finds no decrease and tries all its 12 steps (an upper
+// bound); with MuJoCo the gradient test stops before the line search (a lower bound).
 void BM_IterationWarm(benchmark::State& state, Backend b, int which, ActuatorSet set) {
   auto dynamics = make_dynamics(b);
   const OptimalControlProblem problem = paper_problem(which, set);
@@ -68,13 +67,13 @@ void BM_IterationWarm(benchmark::State& state, Backend b, int which, ActuatorSet
   none.max_iterations = 0;
   SolveCounters counters;
   for (auto _ : state) {
-    const auto t0 = Clock::now();
+    const double t0 = thread_cpu_seconds();
     const IlqgResult r = solve_ilqg(*dynamics, problem, warm, one);
-    const auto t1 = Clock::now();
+    const double t1 = thread_cpu_seconds();
     const IlqgResult r0 = solve_ilqg(*dynamics, problem, warm, none);
-    const auto t2 = Clock::now();
+    const double t2 = thread_cpu_seconds();
     benchmark::DoNotOptimize(r0.cost);
-    state.SetIterationTime(seconds(t0, t1) - seconds(t1, t2));
+    state.SetIterationTime((t1 - t0) - (t2 - t1));
     counters.add(r);
   }
   counters.report(state);
@@ -86,9 +85,9 @@ const bool registered = [] {
       for (ActuatorSet set : kSets) {
         const std::string suffix =
             std::string(name(b)) + "/" + case_name(which) + "/" + set_name(set);
-        auto* bm = benchmark::RegisterBenchmark(("BM_Solve/" + suffix).c_str(), BM_Solve, b, which, set)
+        auto* bm = add(("BM_Solve/" + suffix).c_str(), BM_Solve, b, which, set)
                        ->Unit(benchmark::kMillisecond);
-        if (b == Backend::kMujoco) bm->MinTime(0.2);
+        if (b == Backend::kMujoco) bm->MinTime(0.5);
       }
     }
   }
@@ -97,18 +96,20 @@ const bool registered = [] {
       for (ActuatorSet set : kSets) {
         const std::string suffix =
             std::string(name(b)) + "/" + case_name(which) + "/" + set_name(set);
-        auto* bm = benchmark::RegisterBenchmark(("BM_Iteration/" + suffix).c_str(), BM_Iteration, b,
-                                                which, set)
-                       ->UseManualTime()
-                       ->Unit(benchmark::kMicrosecond);
-        if (b == Backend::kMujoco) bm->MinTime(0.2);
+        // Manual time is a fraction of the wall time here (two solves per iteration
+        // are timed to report one iteration), so fix the count instead of a MinTime.
+        add(("BM_Iteration/" + suffix).c_str(), BM_Iteration, b, which, set)
+            ->UseManualTime()
+            ->Unit(benchmark::kMicrosecond)
+            ->Iterations(b == Backend::kMujoco ? 2 : 20);
       }
     }
     const std::string suffix = std::string(name(b)) + "/case1/hybrid";
-    benchmark::RegisterBenchmark(("BM_IterationWarm/" + suffix).c_str(), BM_IterationWarm, b, 1,
+    add(("BM_IterationWarm/" + suffix).c_str(), BM_IterationWarm, b, 1,
                                  ActuatorSet::kHybrid)
         ->UseManualTime()
-        ->Unit(benchmark::kMicrosecond);
+        ->Unit(benchmark::kMicrosecond)
+        ->Iterations(b == Backend::kMujoco ? 20 : 2000);
   }
   return true;
 }();

@@ -1,8 +1,6 @@
 // The pieces an ILQG iteration is made of: one step and one linearisation of each
 // back-end, MuJoCo's own mj_step and mjd_transitionFD without our wrapper, a rollout and
 // a linearisation of the whole 150-step trajectory, and one backward pass.
-#include <chrono>
-
 #include "bench/bench_common.h"
 
 namespace has::bench {
@@ -29,49 +27,48 @@ void BM_Linearize(benchmark::State& state, Backend b) {
   ControlMatrix B;
   for (auto _ : state) {
     benchmark::DoNotOptimize(x);
-    State next = dynamics->linearize(x, kU, &A, &B);
-    benchmark::DoNotOptimize(next);
+    dynamics->linearize(x, kU, &A, &B);
     benchmark::DoNotOptimize(A);
     benchmark::DoNotOptimize(B);
   }
 }
 
-// MuJoCo alone on a copy prepared like MujocoDynamics prepares its own (dt, no control
-// clamping): what our wrapper (state load/read) adds on top of it.
+// MuJoCo alone on a copy with MujocoDynamics' dt and no control clamping: what our
+// wrapper (state load/read) adds on top of it. The "/nocontact" variants set
+// mjDSBL_CONTACT, as MujocoDynamics does (the ankle has no contacts by design; without
+// it the collision broadphase runs over the display geoms). "/forward" is
+// mjd_transitionFD with one-sided differences.
 struct RawMujoco {
   ModelPtr model;
   DataPtr data;
-  RawMujoco() : model(mj_copyModel(nullptr, ankle_model())) {
+  explicit RawMujoco(bool disable_contact) : model(mj_copyModel(nullptr, ankle_model())) {
     model->opt.timestep = kDt;
     for (int k = 0; k < model->nu; ++k) model->actuator_ctrllimited[k] = 0;
+    if (disable_contact) model->opt.disableflags |= mjDSBL_CONTACT;
     data.reset(mj_makeData(model.get()));
+    load();
+  }
+  void load() {
     write_state(model.get(), kX, data.get());
     for (int k = 0; k < kControlDim; ++k) data->ctrl[k] = kU[k];
   }
 };
 
-void BM_MjStepRaw(benchmark::State& state) {
-  RawMujoco mj;
+void BM_MjStepRaw(benchmark::State& state, bool disable_contact) {
+  RawMujoco mj(disable_contact);
   for (auto _ : state) {
-    write_state(mj.model.get(), kX, mj.data.get());  // keep the state from drifting
+    mj.load();  // keep the state from drifting
     mj_step(mj.model.get(), mj.data.get());
     benchmark::ClobberMemory();
   }
 }
 
-void BM_MjForwardRaw(benchmark::State& state) {
-  RawMujoco mj;
-  for (auto _ : state) {
-    mj_forward(mj.model.get(), mj.data.get());
-    benchmark::ClobberMemory();
-  }
-}
-
-void BM_MjdTransitionFDRaw(benchmark::State& state) {
-  RawMujoco mj;
+void BM_MjdTransitionFDRaw(benchmark::State& state, bool disable_contact, bool centred) {
+  RawMujoco mj(disable_contact);
   mjtNum A[kStateDim * kStateDim], B[kStateDim * kControlDim];
   for (auto _ : state) {
-    mjd_transitionFD(mj.model.get(), mj.data.get(), 1e-6, 1, A, B, nullptr, nullptr);
+    mj.load();
+    mjd_transitionFD(mj.model.get(), mj.data.get(), 1e-6, centred ? 1 : 0, A, B, nullptr, nullptr);
     benchmark::DoNotOptimize(A);
     benchmark::DoNotOptimize(B);
     benchmark::ClobberMemory();
@@ -109,51 +106,60 @@ void BM_LinearizeTrajectory(benchmark::State& state, Backend b) {
   }
 }
 
-// One backward pass, timed by the solver itself (IlqgResult.timing.backward_ms): a solve
-// with max_iterations = 0 from the converged controls runs the initial rollout, one
-// linearisation and the backward pass for the final gains, nothing else. The
-// benchmark's time is the backward pass alone (manual time); "passes_ms_total" shows the
-// whole call. (Should the pass fail at mu_initial, the retries at a larger mu would be
-// included; at the converged plan of the paper's problem it does not fail.)
+// One backward pass (manual time, thread CPU): a solve with max_iterations = 0 from the
+// converged controls runs the initial rollout, one linearisation of the trajectory and
+// the backward pass for the final gains, nothing else; the same rollout and
+// linearisation done directly are subtracted. (Should the pass fail at mu_initial, its
+// retries at a larger mu would be included; at the converged plan of the paper's
+// problem it does not fail.) "timer_us" is the solver's own wall-clock timer of the
+// pass (IlqgResult.timing.backward_ms), which agrees on a quiet machine.
 void BM_BackwardPass(benchmark::State& state, Backend b, int which, ActuatorSet set) {
   auto dynamics = make_dynamics(b);
   const OptimalControlProblem problem = paper_problem(which, set);
   const std::vector<Control> warm = solve_ilqg(*dynamics, problem, zero_controls()).plan.controls;
   IlqgOptions options;
   options.max_iterations = 0;
-  double derivs = 0.0, rollout_ms = 0.0, total = 0.0;
+  std::vector<StateMatrix> A(kHorizon);
+  std::vector<ControlMatrix> B(kHorizon);
+  double timer_ms = 0.0;
   for (auto _ : state) {
+    const double t0 = thread_cpu_seconds();
     const IlqgResult r = solve_ilqg(*dynamics, problem, warm, options);
-    state.SetIterationTime(r.timing.backward_ms * 1e-3);
-    derivs += r.timing.derivatives_ms;
-    rollout_ms += r.timing.rollout_ms;
-    total += r.solve_ms;
+    const double t1 = thread_cpu_seconds();
+    const std::vector<State> states = rollout(*dynamics, problem.x0, r.plan.controls);
+    for (int k = 0; k < kHorizon; ++k) dynamics->linearize(states[k], r.plan.controls[k], &A[k], &B[k]);
+    benchmark::DoNotOptimize(A.data());
+    const double t2 = thread_cpu_seconds();
+    state.SetIterationTime((t1 - t0) - (t2 - t1));
+    timer_ms += r.timing.backward_ms;
   }
-  using benchmark::Counter;
-  state.counters["derivs_ms"] = Counter(derivs, Counter::kAvgIterations);
-  state.counters["rollout_ms"] = Counter(rollout_ms, Counter::kAvgIterations);
-  state.counters["call_ms"] = Counter(total, Counter::kAvgIterations);
+  state.counters["timer_us"] =
+      benchmark::Counter(1000.0 * timer_ms, benchmark::Counter::kAvgIterations);
 }
 
 const bool registered = [] {
   for (Backend b : kBackends) {
     const std::string n = name(b);
-    benchmark::RegisterBenchmark(("BM_Step/" + n).c_str(), BM_Step, b);
-    benchmark::RegisterBenchmark(("BM_Linearize/" + n).c_str(), BM_Linearize, b);
+    add(("BM_Step/" + n).c_str(), BM_Step, b);
+    add(("BM_Linearize/" + n).c_str(), BM_Linearize, b);
   }
-  benchmark::RegisterBenchmark("BM_MjStepRaw", BM_MjStepRaw);
-  benchmark::RegisterBenchmark("BM_MjForwardRaw", BM_MjForwardRaw);
-  benchmark::RegisterBenchmark("BM_MjdTransitionFDRaw", BM_MjdTransitionFDRaw);
+  add("BM_MjStepRaw", BM_MjStepRaw, false);
+  add("BM_MjStepRaw/nocontact", BM_MjStepRaw, true);
+  add("BM_MjdTransitionFDRaw", BM_MjdTransitionFDRaw, false, true);
+  add("BM_MjdTransitionFDRaw/nocontact", BM_MjdTransitionFDRaw, true, true);
+  add("BM_MjdTransitionFDRaw/nocontact/forward", BM_MjdTransitionFDRaw, true,
+                               false);
   for (Backend b : kBackends) {
     const std::string n = name(b);
-    benchmark::RegisterBenchmark(("BM_Rollout/" + n).c_str(), BM_Rollout, b)
+    add(("BM_Rollout/" + n).c_str(), BM_Rollout, b)
         ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("BM_LinearizeTrajectory/" + n).c_str(), BM_LinearizeTrajectory, b)
+    add(("BM_LinearizeTrajectory/" + n).c_str(), BM_LinearizeTrajectory, b)
         ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("BM_BackwardPass/" + n + "/case1/hybrid").c_str(), BM_BackwardPass,
+    add(("BM_BackwardPass/" + n + "/case1/hybrid").c_str(), BM_BackwardPass,
                                  b, 1, ActuatorSet::kHybrid)
         ->UseManualTime()
-        ->Unit(benchmark::kMicrosecond);
+        ->Unit(benchmark::kMicrosecond)
+        ->Iterations(b == Backend::kMujoco ? 50 : 2000);  // a call is 60x its pass with MuJoCo
   }
   return true;
 }();

@@ -11,6 +11,9 @@ void BM_Plan(benchmark::State& state, Backend b, int which, ActuatorSet set) {
   auto dynamics = make_dynamics(b);
   const OptimalControlProblem problem = paper_problem(which, set);
   const EscapeOptions options;
+  auto calls = std::make_shared<CallCounts>();
+  plan_best(CountingDynamics(make_dynamics(b), calls), problem, SlackLaw::kHard, plant().slack_width,
+            options);  // untimed: the work a plan does, sibling plans included
   double starts = 0, start_iterations = 0, best_iterations = 0, cost = 0;
   for (auto _ : state) {
     const PlanResult r = plan_best(*dynamics, problem, SlackLaw::kHard, plant().slack_width, options);
@@ -27,6 +30,7 @@ void BM_Plan(benchmark::State& state, Backend b, int which, ActuatorSet set) {
   state.counters["iterations"] = Counter(start_iterations, Counter::kAvgIterations);
   state.counters["best_iters"] = Counter(best_iterations, Counter::kAvgIterations);
   state.counters["cost"] = cost;
+  report_work(state, *calls);
 }
 
 const bool registered = [] {
@@ -35,10 +39,10 @@ const bool registered = [] {
       for (ActuatorSet set : kSets) {
         const std::string suffix =
             std::string(name(b)) + "/" + case_name(which) + "/" + set_name(set);
-        auto* bm = benchmark::RegisterBenchmark(("BM_Plan/" + suffix).c_str(), BM_Plan, b, which, set)
+        auto* bm = add(("BM_Plan/" + suffix).c_str(), BM_Plan, b, which, set)
                        ->Unit(benchmark::kMillisecond);
-        // The MuJoCo plans take seconds each: a few repetitions are enough.
-        if (b == Backend::kMujoco) bm->Iterations(2);
+        // The MuJoCo plans take seconds each: one run each (deterministic work).
+        if (b == Backend::kMujoco) bm->Iterations(1);
       }
     }
   }

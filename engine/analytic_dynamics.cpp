@@ -15,9 +15,9 @@ State AnalyticDynamics::step(const State& x, const Control& u) {
   return discrete_step(params_, scheme_, dt_, x, u);
 }
 
-State AnalyticDynamics::linearize(const State& x, const Control& u, StateMatrix* A,
-                                  ControlMatrix* B) {
-  return discrete_step(params_, scheme_, dt_, x, u, A, B);
+void AnalyticDynamics::linearize(const State& x, const Control& u, StateMatrix* A,
+                                 ControlMatrix* B) {
+  discrete_step(params_, scheme_, dt_, x, u, A, B);
 }
 
 void AnalyticDynamics::set_slack(SlackLaw law, double width) {

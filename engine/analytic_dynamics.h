@@ -11,7 +11,7 @@ class AnalyticDynamics final : public DynamicsModel {
   AnalyticDynamics(const PlantParameters& params, DiscreteScheme scheme, double dt);
 
   State step(const State& x, const Control& u) override;
-  State linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) override;
+  void linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) override;
   double dt() const override { return dt_; }
   void set_slack(SlackLaw law, double width) override;
   std::unique_ptr<DynamicsModel> clone() const override;

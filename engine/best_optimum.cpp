@@ -1,6 +1,7 @@
 #include "engine/best_optimum.h"
 
 #include <chrono>
+#include <future>
 #include <cstdio>
 #include <memory>
 
@@ -66,19 +67,59 @@ struct Outcome {
   }
 };
 
+// The starts are independent (each solves on its own clone of the dynamics), so they
+// run concurrently; they are considered in their listed order, which keeps the result
+// the same as a serial run.
 void run_starts(const DynamicsModel& dynamics, const OptimalControlProblem& problem, SlackLaw law,
                 double width, const EscapeOptions& options, const std::vector<Start>& starts,
                 Outcome* outcome) {
-  for (const Start& start : starts) {
+  struct Solved {
+    IlqgResult result;
     int iterations = 0;
-    IlqgResult r = solve_with_continuation(dynamics, problem, law, width, options, start, &iterations);
-    const bool cancelled = r.termination == IlqgTermination::kCancelled;
-    outcome->consider(start.label, std::move(r), iterations);
-    if (cancelled) {
-      outcome->result.cancelled = true;
-      return;
-    }
+  };
+  std::vector<std::future<Solved>> running;
+  for (const Start& start : starts) {
+    running.push_back(std::async(std::launch::async, [&, start] {
+      Solved s;
+      s.result = solve_with_continuation(dynamics, problem, law, width, options, start, &s.iterations);
+      return s;
+    }));
   }
+  for (size_t k = 0; k < starts.size(); ++k) {
+    Solved s = running[k].get();
+    if (s.result.termination == IlqgTermination::kCancelled) outcome->result.cancelled = true;
+    outcome->consider(starts[k].label, std::move(s.result), s.iterations);
+  }
+}
+
+// The other actuator sets' best plans (without their own cross warm starts), solved
+// concurrently, each projected onto this problem's mask.
+std::vector<Start> cross_starts(const DynamicsModel& dynamics, const OptimalControlProblem& problem,
+                                SlackLaw law, double width, const EscapeOptions& options,
+                                bool* cancelled) {
+  std::vector<ActuatorSet> others;
+  for (ActuatorSet set : {ActuatorSet::kHybrid, ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
+    if (set != problem.actuators) others.push_back(set);
+  }
+  std::vector<std::future<PlanResult>> siblings;
+  for (ActuatorSet other : others) {
+    siblings.push_back(std::async(std::launch::async, [&, other] {
+      OptimalControlProblem sibling = problem;
+      sibling.actuators = other;
+      EscapeOptions basic = options;
+      basic.cross_warm_starts = false;
+      return plan_best(dynamics, sibling, law, width, basic);
+    }));
+  }
+  std::vector<Start> starts;
+  for (size_t k = 0; k < others.size(); ++k) {
+    const PlanResult sibling = siblings[k].get();
+    *cancelled = *cancelled || sibling.cancelled;
+    std::vector<Control> projected;
+    for (const Control& u : sibling.best.plan.controls) projected.push_back(apply_mask(problem.actuators, u));
+    starts.push_back({"from " + std::string(to_string(others[k])), std::move(projected), false});
+  }
+  return starts;
 }
 
 }  // namespace
@@ -98,20 +139,11 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
   } else {
     std::vector<Start> starts = basic_starts(problem, options);
     if (options.cross_warm_starts) {
-      for (ActuatorSet other : {ActuatorSet::kHybrid, ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
-        if (other == problem.actuators) continue;
-        OptimalControlProblem sibling = problem;
-        sibling.actuators = other;
-        EscapeOptions basic = options;
-        basic.cross_warm_starts = false;
-        const PlanResult sibling_plan = plan_best(dynamics, sibling, law, width, basic);
-        if (sibling_plan.cancelled) {
-          outcome.result = sibling_plan;
-          return std::move(outcome.result);
-        }
-        std::vector<Control> projected;
-        for (const Control& u : sibling_plan.best.plan.controls) projected.push_back(apply_mask(problem.actuators, u));
-        starts.push_back({"from " + std::string(to_string(other)), std::move(projected), false});
+      bool cancelled = false;
+      for (Start& s : cross_starts(dynamics, problem, law, width, options, &cancelled)) starts.push_back(std::move(s));
+      if (cancelled) {
+        outcome.result.cancelled = true;
+        return std::move(outcome.result);
       }
     }
     run_starts(dynamics, problem, law, width, options, starts, &outcome);

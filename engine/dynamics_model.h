@@ -17,8 +17,9 @@ class DynamicsModel {
   // One step of length dt(). Not const: a back-end may use scratch memory.
   virtual State step(const State& x, const Control& u) = 0;
 
-  // One step with A = d(x+)/dx and B = d(x+)/du at (x, u).
-  virtual State linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) = 0;
+  // The Jacobians A = d(x+)/dx and B = d(x+)/du of one step at (x, u). The solver has
+  // the step itself already (from its rollout), so this does not return it.
+  virtual void linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) = 0;
 
   virtual double dt() const = 0;
 

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include <Eigen/LU>
+
 #include "engine/box_qp.h"
 
 namespace has {
@@ -76,31 +78,34 @@ bool IlqgSolver::backward_pass(ExpectedDecrease* expected) {
   State Vx = cost.terminal_gradient(result_.plan.states.back());
   StateMatrix Vxx = cost.terminal_hessian().asDiagonal();
   *expected = {};
-  const StateMatrix mu_eye = mu_ * StateMatrix::Identity();
   bool ok = true;
   for (int k = n_ - 1; k >= 0 && ok; --k) {
     const StateMatrix& A = A_[k];
     const ControlMatrix& B = B_[k];
     const Control& u = result_.plan.controls[k];
+    const Eigen::Matrix<double, kControlDim, kStateDim> BtV = B.transpose() * Vxx;
     const Control Qu = cost.running_gradient(u) + B.transpose() * Vx;
     const State Qx = A.transpose() * Vx;
     const StateMatrix Qxx = A.transpose() * Vxx * A;
-    const ControlHessian Quu =
-        ControlHessian(cost.running_hessian().asDiagonal()) + B.transpose() * Vxx * B;
-    const FeedbackGain Qux = B.transpose() * Vxx * A;
-    // Regularised on the state side, so the step shrinks evenly in all directions.
-    const StateMatrix Vxx_reg = Vxx + mu_eye;
-    const ControlHessian Quu_reg =
-        ControlHessian(cost.running_hessian().asDiagonal()) + B.transpose() * Vxx_reg * B;
-    const FeedbackGain Qux_reg = B.transpose() * Vxx_reg * A;
+    const ControlHessian Quu = ControlHessian(cost.running_hessian().asDiagonal()) + BtV * B;
+    const FeedbackGain Qux = BtV * A;
+    // Regularised on the state side (V_xx + mu I), so the step shrinks evenly in all
+    // directions: Q~uu = Quu + mu B'B, Q~ux = Qux + mu B'A.
+    const ControlHessian Quu_reg = Quu + mu_ * (B.transpose() * B);
+    const FeedbackGain Qux_reg = Qux + mu_ * (B.transpose() * A);
 
-    const BoxQpResult qp = solve_box_qp(Quu_reg, Qu, box_.lower - u, box_.upper - u, feedforward_[k]);
-    if (qp.status == BoxQpStatus::kNotPositiveDefinite) {
+    // A previous failed pass may have left a non-finite warm start.
+    const Control warm = feedforward_[k].allFinite() ? feedforward_[k] : Control::Zero();
+    const BoxQpResult qp = solve_box_qp(Quu_reg, Qu, box_.lower - u, box_.upper - u, warm);
+    // The QP can stop on a zero gradient before it factors (a zero weight on a control
+    // with no effect yet): check the free block here, not only inside the QP.
+    const ControlHessian free_block = restrict_to_free(Quu_reg, qp.free);
+    if (qp.status == BoxQpStatus::kNotPositiveDefinite ||
+        Eigen::LLT<ControlHessian>(free_block).info() != Eigen::Success) {
       ok = false;
       break;
     }
-    const Eigen::LLT<ControlHessian> free_block(restrict_to_free(Quu_reg, qp.free));
-    FeedbackGain L = -free_block.solve(Qux_reg);
+    FeedbackGain L = -free_block.inverse() * Qux_reg;
     for (int j = 0; j < kControlDim; ++j) if (!qp.free[j]) L.row(j).setZero();
     const Control& l = qp.x;
     feedforward_[k] = l;
@@ -169,13 +174,17 @@ void IlqgSolver::decrease_mu() {
   mu_ = mu_ * dmu_ > options_.mu_min ? mu_ * dmu_ : 0.0;
 }
 
-// The returned gains belong to a backward pass at the final trajectory.
+// The returned gains belong to a backward pass at the final trajectory, unregularised
+// (mu = 0, raised only if that pass fails): the solver's mu may end large under the
+// hard slack law, and gains computed with it would track little but the pressures.
 void IlqgSolver::finish(IlqgTermination reason) {
   result_.termination = reason;
   result_.mu = mu_;
   if (reason != IlqgTermination::kNonFiniteStart && reason != IlqgTermination::kCancelled) {
     linearize_all();
     ExpectedDecrease unused;
+    mu_ = 0.0;
+    dmu_ = 1.0;
     while (!backward_pass(&unused) && mu_ < options_.mu_max) increase_mu();
   }
   result_.plan.gains = gains_;

@@ -10,6 +10,9 @@ MujocoDynamics::MujocoDynamics(const mjModel* model, double dt) {
   model_.reset(mj_copyModel(nullptr, model));
   model_->opt.timestep = dt;
   for (int k = 0; k < model_->nu; ++k) model_->actuator_ctrllimited[k] = 0;
+  // The ankle has no contacts (check_ankle_model); skipping collision detection over
+  // its display geoms saves about a third of each step.
+  model_->opt.disableflags |= mjDSBL_CONTACT;
   data_.reset(mj_makeData(model_.get()));
 }
 
@@ -29,8 +32,8 @@ State MujocoDynamics::step(const State& x, const Control& u) {
   return read_state(model_.get(), data_.get());
 }
 
-State MujocoDynamics::linearize(const State& x, const Control& u, StateMatrix* A,
-                                ControlMatrix* B) {
+void MujocoDynamics::linearize(const State& x, const Control& u, StateMatrix* A,
+                               ControlMatrix* B) {
   // MuJoCo's matrices are row-major; its state (qpos tangent, qvel, act) is our x.
   Eigen::Matrix<double, kStateDim, kStateDim, Eigen::RowMajor> a;
   Eigen::Matrix<double, kStateDim, kControlDim, Eigen::RowMajor> b;
@@ -38,7 +41,6 @@ State MujocoDynamics::linearize(const State& x, const Control& u, StateMatrix* A
   mjd_transitionFD(model_.get(), data_.get(), 1e-6, 1, a.data(), b.data(), nullptr, nullptr);
   *A = a;
   *B = b;
-  return step(x, u);
 }
 
 void MujocoDynamics::set_slack(SlackLaw law, double width) {

@@ -4,7 +4,8 @@
 // It owns a private copy of the mjModel, so the caller's model is never changed and
 // copies can run on other threads. In that copy the timestep is the plan's dt and
 // control clamping is off: the solver keeps controls in their box itself, and finite
-// differences at a bound (vv = 0 is common) must see both sides of it.
+// differences at a bound (vv = 0 is common) must see both sides of it. Contacts are
+// disabled there too (the ankle has none).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -20,7 +21,7 @@ class MujocoDynamics final : public DynamicsModel {
   MujocoDynamics(const mjModel* model, double dt);
 
   State step(const State& x, const Control& u) override;
-  State linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) override;
+  void linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) override;
   double dt() const override { return model_->opt.timestep; }
   void set_slack(SlackLaw law, double width) override;
   std::unique_ptr<DynamicsModel> clone() const override;

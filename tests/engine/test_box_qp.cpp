@@ -5,6 +5,8 @@
 // than any of many random feasible points. An indefinite free block is reported.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <random>

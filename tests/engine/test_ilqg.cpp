@@ -5,7 +5,9 @@
 // converges, and a set cancel flag stops the solve at once.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <tuple>
 
 #include "engine/ilqg.h"
@@ -166,6 +168,35 @@ TEST(Ilqg, UnsetCancelFlagChangesNothing) {
   EXPECT_EQ(with_flag.cost, without.cost);
   EXPECT_EQ(with_flag.iterations, without.iterations);
   EXPECT_TRUE(is_converged(with_flag.termination));
+}
+
+// A zero weight on an enabled control is allowed (Wu >= 0) and makes the problem no
+// harder. It currently breaks the solver: once mu decays to exactly 0, Q_uu of that
+// control at k = N-1 is 0 (u reaches theta, omega only a step later and Vxx_N has no
+// weight on P, i) and so is Q_u; solve_box_qp returns kConverged on its zero gradient
+// before any positive-definiteness check, backward_pass factorises the singular block
+// unchecked, the gains become NaN, and the NaN feedforward is reused as the next box
+// QP's warm start, so every later pass fails until mu_max: kNoDescent, which
+// is_converged() accepts, at cost 8.66 (with Wu_vm = 1e-4 the same solve reaches 3.6e-5).
+// Disabled until engine/ilqg.cpp checks that factorisation (and discards a non-finite
+// feedforward).
+TEST(Ilqg, ZeroWeightOnAnEnabledControlIsSolved) {
+  for (const Control& Wu : {Control(0.1, 0.1, 0.0), Control(0.0, 0.0, 1e-4)}) {
+    for (ActuatorSet set : test::kAllSets) {
+      bool zero_on_enabled = false;
+      for (int j = 0; j < kControlDim; ++j) zero_on_enabled |= control_enabled(set, j) && Wu[j] == 0.0;
+      if (!zero_on_enabled) continue;  // the weight of a masked control is irrelevant
+      const OptimalControlProblem problem = test::paper_problem(kCase1, set, Wu);
+      AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kSmooth, 0.02);
+      const IlqgResult r = solve_ilqg(dynamics, problem, test::zero_controls());
+      for (const FeedbackGain& L : r.plan.gains) ASSERT_TRUE(L.allFinite()) << to_string(set);
+      // With a small positive weight instead, every set reaches about 1e-7 here; the
+      // singular direction may slow the solve down (a local fix of the NaN alone leaves
+      // the hybrid at 1.4e-3 after 300 iterations), but it must get somewhere.
+      EXPECT_LT(r.cost, 1e-2)
+          << to_string(set) << " Wu " << Wu.transpose() << ": " << to_string(r.termination);
+    }
+  }
 }
 
 TEST(Ilqg, DivergentStartIsReportedNotSolved) {

@@ -22,9 +22,9 @@ class CountingDynamics final : public DynamicsModel {
     steps_->fetch_add(1, std::memory_order_relaxed);
     return inner_.step(x, u);
   }
-  State linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) override {
+  void linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) override {
     steps_->fetch_add(1, std::memory_order_relaxed);
-    return inner_.linearize(x, u, A, B);
+    inner_.linearize(x, u, A, B);
   }
   double dt() const override { return inner_.dt(); }
   void set_slack(SlackLaw law, double width) override { inner_.set_slack(law, width); }

@@ -1,0 +1,148 @@
+// plan_best (engine/best_optimum.h), the escape from the slack strings' poor local
+// optima: never worse than the single ILQG solve from zero controls, much better
+// where that solve stalls (pneumatic only, Case 1), the hybrid never worse than
+// either single actuator set, and what it returns is a plan under the requested law.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <map>
+#include <tuple>
+
+#include "engine/best_optimum.h"
+#include "paper_problem.h"
+
+namespace has {
+namespace {
+
+using test::kCase1;
+using test::kCase2;
+
+// Hard law (width irrelevant) or the smooth one at this width.
+constexpr double kSmoothWidth = 0.01;
+
+// plan_best is deterministic; each configuration is solved once per executable.
+const PlanResult& planned(const State& x0, ActuatorSet set, SlackLaw law, bool escape,
+                          const Control& Wu = test::kDefaultWu) {
+  using Key = std::tuple<bool, int, SlackLaw, bool, double, double, double>;
+  static std::map<Key, PlanResult> cache;
+  const Key key{x0 == kCase1, static_cast<int>(set), law, escape, Wu[0], Wu[1], Wu[2]};
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    const AnalyticDynamics dynamics = test::analytic_dynamics(law, kSmoothWidth);
+    EscapeOptions options;
+    options.enabled = escape;
+    it = cache.emplace(key, plan_best(dynamics, test::paper_problem(x0, set, Wu), law, kSmoothWidth, options)).first;
+  }
+  return it->second;
+}
+
+std::string law_name(SlackLaw law) { return law == SlackLaw::kHard ? "hard" : "smooth"; }
+
+using Params = std::tuple<State, ActuatorSet, SlackLaw>;
+class PlanBest : public ::testing::TestWithParam<Params> {};
+
+TEST_P(PlanBest, NeverWorseThanTheSingleZeroStart) {
+  const auto& [x0, set, law] = GetParam();
+  const PlanResult& single = planned(x0, set, law, false);
+  const PlanResult& best = planned(x0, set, law, true);
+  std::printf("%-16s %-6s single %.6e  best %.6e (start: %s)\n", test::label(x0, set).c_str(),
+              law_name(law).c_str(), single.best.cost, best.best.cost, best.best_start.c_str());
+  ASSERT_EQ(single.starts.size(), 1u);
+  EXPECT_EQ(single.best_start, "zero");
+  EXPECT_LE(best.best.cost, single.best.cost * (1.0 + 1e-12));
+}
+
+TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
+  const auto& [x0, set, law] = GetParam();
+  const PlanResult& best = planned(x0, set, law, true);
+  ASSERT_FALSE(best.starts.empty());
+  const auto cheapest = std::min_element(best.starts.begin(), best.starts.end(),
+      [](const StartReport& a, const StartReport& b) { return a.cost < b.cost; });
+  EXPECT_EQ(best.best.cost, cheapest->cost);
+  const bool labelled = std::any_of(best.starts.begin(), best.starts.end(), [&](const StartReport& s) {
+    return s.label == best.best_start && s.cost == best.best.cost;
+  });
+  EXPECT_TRUE(labelled) << best.best_start;
+  // The zero start, the co-contraction start (valves enabled) and the two siblings.
+  EXPECT_EQ(best.starts.front().label, "zero");
+  EXPECT_EQ(best.starts.size(), control_enabled(set, kValve1) ? 4u : 3u);
+
+  // Replayed through a fresh model with the requested law, the plan costs what it says
+  // (so the continuation's smoothed stages do not leak into the result) ...
+  const OptimalControlProblem problem = test::paper_problem(x0, set);
+  AnalyticDynamics fresh = test::analytic_dynamics(law, kSmoothWidth);
+  const Trajectory& plan = best.best.plan;
+  const std::vector<State> replay = rollout(fresh, x0, plan.controls);
+  EXPECT_NEAR(problem.cost.total(replay, plan.controls), best.best.cost, 1e-12 * best.best.cost);
+  for (size_t k = 0; k < replay.size(); ++k) {
+    ASSERT_LT((replay[k] - plan.states[k]).cwiseAbs().maxCoeff(), 1e-12) << "state " << k;
+  }
+  // ... and respects the actuator mask exactly.
+  for (const Control& u : plan.controls) EXPECT_EQ(apply_mask(set, u), u);
+}
+
+std::string param_name(const ::testing::TestParamInfo<Params>& info) {
+  return test::case_name(std::get<0>(info.param)) + "_" +
+         std::string(to_string(std::get<1>(info.param))) + "_" + law_name(std::get<2>(info.param));
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperProblem, PlanBest,
+                         ::testing::Combine(::testing::Values(kCase1, kCase2),
+                                            ::testing::ValuesIn(test::kAllSets),
+                                            ::testing::Values(SlackLaw::kHard, SlackLaw::kSmooth)),
+                         param_name);
+
+TEST(PlanBest, EscapesTheStalledPneumaticOnlySolveInCase1) {
+  // From zero controls ILQG stalls with muscle 1 doing the work while string 2 is
+  // slack (cost about 4.3, theta_N about 0.18); the continuation finds a plan about
+  // 400 times cheaper. Required here: at least 10 times.
+  const PlanResult& single = planned(kCase1, ActuatorSet::kPneumaticOnly, SlackLaw::kHard, false);
+  const PlanResult& best = planned(kCase1, ActuatorSet::kPneumaticOnly, SlackLaw::kHard, true);
+  std::printf("pneumatic only, case 1, hard: single %.4f, escape %.5f, ratio %.0f\n",
+              single.best.cost, best.best.cost, single.best.cost / best.best.cost);
+  EXPECT_GT(single.best.cost, 1.0) << "the single start no longer stalls: revisit this test";
+  EXPECT_LT(best.best.cost, 0.1 * single.best.cost);
+}
+
+class HybridDominates : public ::testing::TestWithParam<std::tuple<State, Control>> {};
+
+TEST_P(HybridDominates, HybridIsNeverWorseThanEitherSingleSet) {
+  // The hybrid starts from both single sets' plans, so its best cost is at most
+  // theirs, up to the tiny differences of solves that stop at a relative tolerance.
+  const auto& [x0, Wu] = GetParam();
+  const double hybrid = planned(x0, ActuatorSet::kHybrid, SlackLaw::kHard, true, Wu).best.cost;
+  for (ActuatorSet single : {ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
+    const double other = planned(x0, single, SlackLaw::kHard, true, Wu).best.cost;
+    std::printf("%s Wu (%g, %g, %g): hybrid %.12e  %-9s %.12e  rel %.2e\n", test::case_name(x0).c_str(),
+                Wu[0], Wu[1], Wu[2], hybrid, std::string(to_string(single)).c_str(), other,
+                (hybrid - other) / other);
+    EXPECT_LE(hybrid, other * (1.0 + 1e-9)) << test::case_name(x0) << " vs " << to_string(single);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothWeightOrders, HybridDominates,
+                         ::testing::Combine(::testing::Values(kCase1, kCase2),
+                                            ::testing::Values(test::kDefaultWu, test::kPrintedWu)));
+
+TEST(PlanBest, AlreadySetCancelFlagIsReported) {
+  // A cancelled plan_best is incomplete: it says so, and what it holds (possibly
+  // nothing) is never presented as a converged plan.
+  const std::atomic<bool> cancel{true};
+  for (bool escape : {true, false}) {
+    EscapeOptions options;
+    options.enabled = escape;
+    options.ilqg.cancel = &cancel;
+    const AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+    const PlanResult r = plan_best(dynamics, test::paper_problem(kCase2, ActuatorSet::kHybrid),
+                                   SlackLaw::kHard, 0.01, options);
+    EXPECT_TRUE(r.cancelled) << "escape " << escape;
+    EXPECT_FALSE(is_converged(r.best.termination)) << "escape " << escape;
+    EXPECT_LE(r.best.iterations, 1);
+    for (const StartReport& s : r.starts) EXPECT_LE(s.iterations, 1) << s.label;
+  }
+}
+
+}  // namespace
+}  // namespace has
