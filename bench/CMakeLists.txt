@@ -8,3 +8,10 @@ add_executable(bench_engine
   bench_plan.cpp)
 target_compile_options(bench_engine PRIVATE ${HAS_WARNINGS})
 target_link_libraries(bench_engine PRIVATE has_engine benchmark::benchmark_main)
+
+# The live tool: one warm-started MPC re-plan, and headless frames and video.
+add_executable(bench_studio
+  bench_mpc.cpp
+  bench_render.cpp)
+target_compile_options(bench_studio PRIVATE ${HAS_WARNINGS})
+target_link_libraries(bench_studio PRIVATE has_sim has_render benchmark::benchmark_main)

@@ -27,9 +27,11 @@ struct ClosedLoopSettings {
   // ahead, then this far ahead, receding. A reaching task keeps its deadline, and the
   // joint is held at the target afterwards.
   double mpc_min_horizon_s = 0.5;
-  IlqgOptions mpc_ilqg = [] {   // MPC: each warm-started re-plan is a short solve
+  // MPC: each re-plan is a few ILQG iterations from the shifted previous plan (a
+  // real-time iteration scheme): it re-plans every step, so it need not converge in one.
+  IlqgOptions mpc_ilqg = [] {
     IlqgOptions o;
-    o.max_iterations = 25;
+    o.max_iterations = 5;
     o.cost_tolerance = 1e-6;
     return o;
   }();
