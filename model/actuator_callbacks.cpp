@@ -25,8 +25,9 @@ mjtNum control(const mjModel* m, const mjData* d, int id) {
   return std::clamp(u, m->actuator_ctrlrange[2 * id], m->actuator_ctrlrange[2 * id + 1]);
 }
 
-// The muscle parameters of one valve actuator, as the shared physics wants them.
-PlantParameters valve_parameters(const mjModel* m, int id) {
+}  // namespace
+
+PlantParameters read_valve_parameters(const mjModel* m, int id) {
   const mjtNum* gain = m->actuator_gainprm + id * mjNGAIN;
   PlantParameters p;
   p.alpha = gain[mjcf::kGainAlpha];
@@ -38,8 +39,6 @@ PlantParameters valve_parameters(const mjModel* m, int id) {
   p.gamma = m->actuator_biasprm[id * mjNBIAS + mjcf::kBiasGamma];
   return p;
 }
-
-}  // namespace
 
 mjtNum ankle_actuator_dynamics(const mjModel* m, const mjData* d, int id) {
   const mjtNum* dyn = m->actuator_dynprm + id * mjNDYN;
@@ -61,7 +60,7 @@ mjtNum ankle_actuator_gain(const mjModel* m, const mjData* d, int id) {
   const double kind = actuator_kind(m, id);
   if (kind == mjcf::kKindMotor) return m->actuator_gainprm[id * mjNGAIN + mjcf::kGainKi];
   if (kind != mjcf::kKindValve) return 0.0;
-  const PlantParameters p = valve_parameters(m, id);
+  const PlantParameters p = read_valve_parameters(m, id);
   const double pressure = activation(m, d, id);
   const double h =
       slack_flag(p.slack, p.slack_width, string_margin(p, pressure, d->actuator_length[id])).h;
@@ -71,7 +70,7 @@ mjtNum ankle_actuator_gain(const mjModel* m, const mjData* d, int id) {
 
 mjtNum ankle_actuator_bias(const mjModel* m, const mjData* d, int id) {
   if (actuator_kind(m, id) != mjcf::kKindValve) return 0.0;
-  const PlantParameters p = valve_parameters(m, id);
+  const PlantParameters p = read_valve_parameters(m, id);
   const double margin = string_margin(p, activation(m, d, id), d->actuator_length[id]);
   return slack_flag(p.slack, p.slack_width, margin).h * p.gamma;
 }

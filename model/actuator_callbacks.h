@@ -8,12 +8,19 @@
 
 #include <mujoco/mujoco.h>
 
+#include "model/plant_parameters.h"
+
 namespace has {
 
 // Installs the three callbacks after checking (check_ankle_model) that the model's
 // actuators are the ones they expect. Throws ModelError with the reason otherwise.
 // Installing is idempotent and safe to repeat for every model that is loaded.
 void install_actuator_callbacks(const mjModel* m);
+
+// The muscle parameters of valve actuator `id` as the callbacks read them (alpha,
+// beta, gamma, keps, L0, the slack law and width); the other fields keep their
+// defaults. read_plant_parameters() builds on it, so both read the same slots.
+PlantParameters read_valve_parameters(const mjModel* m, int id);
 
 // The callbacks themselves, exposed for tests.
 mjtNum ankle_actuator_dynamics(const mjModel* m, const mjData* d, int id);

@@ -149,18 +149,10 @@ ModelPtr load_ankle_model(const std::string& path) {
 }
 
 PlantParameters read_plant_parameters(const mjModel* m) {
-  PlantParameters p;
+  PlantParameters p = read_valve_parameters(m, kValve1);
   const mjtNum* vdyn = dynprm(m, kValve1);
-  const mjtNum* vgain = gainprm(m, kValve1);
   p.Lp = vdyn[mjcf::kDynLp];
   p.Rp = vdyn[mjcf::kDynRp];
-  p.alpha = vgain[mjcf::kGainAlpha];
-  p.beta = vgain[mjcf::kGainBeta];
-  p.keps = vgain[mjcf::kGainKeps];
-  p.L0 = vgain[mjcf::kGainL0];
-  p.slack = vgain[mjcf::kGainSlackLaw] != 0.0 ? SlackLaw::kSmooth : SlackLaw::kHard;
-  p.slack_width = vgain[mjcf::kGainSlackWidth];
-  p.gamma = biasprm(m, kValve1)[mjcf::kBiasGamma];
   p.r = m->actuator_gear[6 * kValve1];
   const mjtNum* mdyn = dynprm(m, kMotor);
   p.Lm = mdyn[mjcf::kDynLm];
