@@ -125,7 +125,7 @@ void OverlayPainter::draw_text_block(const OverlayInfo& info, double theta,
     values += value;
   };
   if (std::isfinite(info.cost))
-    line("cost", format(std::abs(info.cost) < 1e4 ? "%.3f" : "%.3e", info.cost));
+    line("cost", format("%.3g", info.cost));  // costs span 1e-5 (motor) to 10
   line("target", format("%+.2f rad", info.target_theta));
   if (std::isfinite(theta)) line("angle", format("%+.2f rad", theta));
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rest, labels.c_str(), values.c_str(), &con);
