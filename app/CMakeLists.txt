@@ -12,6 +12,9 @@ target_include_directories(has_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(has_app PUBLIC has_engine has_sim has_scenario has_plot has_render PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(has_app PRIVATE ${HAS_WARNINGS})
 
+# The interactive studio (app/studio/): `hybrid-studio studio`.
+add_subdirectory(studio)
+
 add_executable(hybrid-studio main.cpp)
-target_link_libraries(hybrid-studio PRIVATE has_app CLI11::CLI11)
+target_link_libraries(hybrid-studio PRIVATE has_app has_studio CLI11::CLI11)
 target_compile_options(hybrid-studio PRIVATE ${HAS_WARNINGS})

@@ -3,6 +3,7 @@
 //   hybrid-studio reproduce --out DIR            the paper's six runs, Table III, Fig. 3, Fig. 4
 //   hybrid-studio record SCENARIO.json --out FILE.mp4      a video of the plan run on the plant
 //   hybrid-studio screenshot SCENARIO.json --out FILE.png  a still of the scene
+//   hybrid-studio studio [SETTINGS.json] [--script FILE] [--headless]  the interactive studio
 // Every failure prints one line naming the problem and exits non-zero.
 #include <CLI/CLI.hpp>
 
@@ -14,6 +15,7 @@
 #include "app/planning.h"
 #include "app/record.h"
 #include "app/reproduce.h"
+#include "app/studio/studio_main.h"
 #include "scenario/scenario_json.h"
 
 namespace {
@@ -63,7 +65,32 @@ int main(int argc, char** argv) {
   screenshot->add_option("scenario", shot_scenario, "Scenario JSON file")->required();
   screenshot->add_option("--out", shot_out, "Output image (.png)")->required();
 
+  has::studio::StudioOptions studio_options;
+  std::string studio_size;
+  CLI::App* studio = app.add_subcommand("studio", "Open the interactive studio (window, or headless with a script)");
+  studio->add_option("settings", studio_options.settings, "Settings (a scenario JSON file); default: the paper's Case 1");
+  studio->add_option("--script", studio_options.script, "Session script to run (see docs/user-guide.md)");
+  studio->add_flag("--headless", studio_options.headless, "Draw offscreen through OSMesa, no window (needs --script)");
+  studio->add_option("--size", studio_size, "Window or frame size, WIDTHxHEIGHT (default 1280x800)");
+  studio->add_option("--samples", studio_options.samples, "Multisampling of the window (default 0)")
+      ->check(CLI::Range(0, 16));
+
   CLI11_PARSE(app, argc, argv);
+  if (*studio) {
+    if (!studio_size.empty()) {
+      int w = 0, h = 0;
+      char tail = 0;
+      if (std::sscanf(studio_size.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 320 || h < 240 ||
+          w > 1920 || h > 1080) {
+        std::fprintf(stderr, "hybrid-studio: error: --size %s: expected WIDTHxHEIGHT within 320x240 and 1920x1080\n",
+                     studio_size.c_str());
+        return 1;
+      }
+      studio_options.width = w;
+      studio_options.height = h;
+    }
+    return has::studio::run_studio(studio_options);
+  }
   try {
     if (*plan) return plan_command(scenario_path, plan_out, single_start);
     if (*record) {

@@ -1,0 +1,119 @@
+#include "app/studio/plot_widget.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace has::studio {
+namespace {
+
+struct Range {
+  double lo = 0.0, hi = 1.0;
+};
+
+// The data's extent with a margin, never empty (a flat line gets a unit band).
+Range fit(const std::vector<PlotSeries>& series, bool x_axis, const std::vector<PlotMarker>& markers) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const PlotSeries& s : series)
+    for (double v : x_axis ? s.x : s.y)
+      if (std::isfinite(v)) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+  for (const PlotMarker& m : markers) {
+    const double v = x_axis ? m.x : m.y;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (!(lo <= hi)) return {};
+  if (hi - lo < 1e-9) return {lo - 0.5, hi + 0.5};
+  const double pad = 0.05 * (hi - lo);
+  return {lo - pad, hi + pad};
+}
+
+// A "nice" tick spacing (1, 2 or 5 times a power of ten) giving about `count` ticks.
+double tick_step(const Range& r, int count) {
+  const double raw = (r.hi - r.lo) / std::max(1, count);
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * power >= raw) return m * power;
+  return 10.0 * power;
+}
+
+}  // namespace
+
+void plot(const char* id, ImVec2 size, const PlotAxes& axes, const std::vector<PlotSeries>& series,
+          const std::vector<PlotMarker>& markers) {
+  ImGui::InvisibleButton(id, size);
+  const ImVec2 p0 = ImGui::GetItemRectMin(), p1 = ImGui::GetItemRectMax();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float font = ImGui::GetFontSize();
+  const ImU32 frame = ImGui::GetColorU32(ImGuiCol_FrameBg);
+  const ImU32 grid = IM_COL32(90, 90, 100, 120);
+  const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
+  dl->AddRectFilled(p0, p1, frame, 3.0f);
+
+  // Plot area: room for tick labels on the left and the title on top.
+  const ImVec2 a0(p0.x + 5.0f * font * 0.6f + 6.0f, p0.y + font + 4.0f);
+  const ImVec2 a1(p1.x - 6.0f, p1.y - font - 4.0f);
+  if (a1.x - a0.x < 10.0f || a1.y - a0.y < 10.0f) return;
+  const Range rx = axes.x_range ? Range{axes.x_range->first, axes.x_range->second} : fit(series, true, markers);
+  const Range ry = axes.y_range ? Range{axes.y_range->first, axes.y_range->second} : fit(series, false, markers);
+  const auto sx = [&](double x) { return a0.x + static_cast<float>((x - rx.lo) / (rx.hi - rx.lo)) * (a1.x - a0.x); };
+  const auto sy = [&](double y) { return a1.y - static_cast<float>((y - ry.lo) / (ry.hi - ry.lo)) * (a1.y - a0.y); };
+
+  char label[32];
+  const double ystep = tick_step(ry, 3), xstep = tick_step(rx, 5);
+  for (double v = std::ceil(ry.lo / ystep) * ystep; v <= ry.hi; v += ystep) {
+    const float y = sy(v);
+    dl->AddLine(ImVec2(a0.x, y), ImVec2(a1.x, y), grid);
+    std::snprintf(label, sizeof label, "%.3g", std::abs(v) < 1e-12 ? 0.0 : v);
+    dl->AddText(ImVec2(p0.x + 3.0f, y - font * 0.5f), text, label);
+  }
+  for (double v = std::ceil(rx.lo / xstep) * xstep; v <= rx.hi; v += xstep) {
+    const float x = sx(v);
+    dl->AddLine(ImVec2(x, a0.y), ImVec2(x, a1.y), grid);
+    std::snprintf(label, sizeof label, "%.3g", std::abs(v) < 1e-12 ? 0.0 : v);
+    dl->AddText(ImVec2(x - font * 0.6f, a1.y + 2.0f), text, label);
+  }
+  dl->AddRect(a0, a1, IM_COL32(140, 140, 150, 160));
+  dl->AddText(ImVec2(a0.x + 2.0f, p0.y + 2.0f), text, axes.title.c_str());
+
+  dl->PushClipRect(a0, a1, true);
+  std::vector<ImVec2> points;
+  for (const PlotSeries& s : series) {
+    points.clear();
+    const std::size_t n = std::min(s.x.size(), s.y.size());
+    // At most about two points per pixel column: enough for the eye, cheap to draw.
+    const std::size_t stride = std::max<std::size_t>(1, n / static_cast<std::size_t>(2.0f * (a1.x - a0.x) + 1));
+    for (std::size_t i = 0; i < n; i += stride)
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) points.emplace_back(sx(s.x[i]), sy(s.y[i]));
+    if (n > 0 && (n - 1) % stride != 0 && std::isfinite(s.x[n - 1]) && std::isfinite(s.y[n - 1]))
+      points.emplace_back(sx(s.x[n - 1]), sy(s.y[n - 1]));
+    if (points.size() >= 2)
+      dl->AddPolyline(points.data(), static_cast<int>(points.size()), s.colour, 0, s.thickness);
+  }
+  for (const PlotMarker& m : markers) dl->AddCircleFilled(ImVec2(sx(m.x), sy(m.y)), m.radius, m.colour);
+  if (axes.cursor_x) {
+    const float x = sx(*axes.cursor_x);
+    dl->AddLine(ImVec2(x, a0.y), ImVec2(x, a1.y), IM_COL32(255, 255, 255, 90));
+  }
+  dl->PopClipRect();
+
+  // Legend: inside the plot area, top right, on a dark band so the lines stay legible.
+  float width = 0.0f;
+  for (const PlotSeries& it : series)
+    if (!it.label.empty()) width += ImGui::CalcTextSize(it.label.c_str()).x + 8.0f;
+  if (width > 0.0f) {
+    float x = a1.x - width - 2.0f;
+    dl->AddRectFilled(ImVec2(x - 2.0f, a0.y + 1.0f), ImVec2(a1.x - 1.0f, a0.y + font + 3.0f),
+                      IM_COL32(20, 22, 28, 200));
+    for (const PlotSeries& it : series) {
+      if (it.label.empty()) continue;
+      dl->AddText(ImVec2(x + 2.0f, a0.y + 2.0f), it.colour, it.label.c_str());
+      x += ImGui::CalcTextSize(it.label.c_str()).x + 8.0f;
+    }
+  }
+}
+
+}  // namespace has::studio

@@ -1,0 +1,128 @@
+// The studio without its window: the settings (a Scenario, the same schema as the
+// scenario files), the loaded model, the planner threads, the newest plan and the live
+// simulation running it. The panel, the keys and the session script all act through
+// this class, so everything they can do is testable without a display.
+//
+// Changing a setting never blocks: a change the planner reads marks the plan stale and
+// (with auto re-plan) posts a request at the next poll(); a change of how the plan is run
+// (mode, MPC rate, disturbance, the simulated plant) restarts the trial with the current
+// plan. A new plan, when the planner publishes it, restarts the trial from its x0.
+//
+// Every operation that can fail on user input (a settings file, an MJCF, a value) either
+// succeeds or leaves the session exactly as it was and records the message in error().
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "app/studio/comparison.h"
+#include "app/studio/live_simulation.h"
+#include "app/studio/plan_request.h"
+#include "engine/planner_thread.h"
+#include "model/ankle_model.h"
+#include "scenario/scenario.h"
+
+namespace has::studio {
+
+class StudioSession {
+ public:
+  // Loads the settings' model (throws ModelError if it cannot: there is nothing to show
+  // then) and posts the first plan request.
+  explicit StudioSession(const Scenario& initial);
+  ~StudioSession();
+  StudioSession(const StudioSession&) = delete;
+  StudioSession& operator=(const StudioSession&) = delete;
+
+  // --- settings -------------------------------------------------------------------
+  const Scenario& settings() const { return settings_; }
+  // Validates (check_scenario; a changed "model" is loaded); false and error() on failure.
+  bool apply(const Scenario& next);
+  bool load_settings(const std::string& path);
+  bool save_settings(const std::string& path);
+  // Another MJCF (the panel's path field, drag and drop, the script's `model`).
+  bool open_model(const std::string& path);
+  const PlannerOptions& planner_options() const { return options_; }
+  void set_planner_options(const PlannerOptions& options);
+
+  // The MJCF the settings name, as loaded; its generation changes with every new file
+  // (the view rebuilds its GPU resources then) and the plant's with every new override.
+  const mjModel* model() const { return base_.get(); }
+  std::string model_path() const;
+  const mjModel* plant_model() const { return plant_.get(); }
+  int model_generation() const { return model_generation_; }
+  int plant_generation() const { return plant_generation_; }
+
+  // --- planning -------------------------------------------------------------------
+  std::uint64_t replan();              // posts the main request now; returns its id
+  // Auto re-plan, adopting a newly published plan, restarting a changed trial. Cheap;
+  // the render loop calls it every frame. Never waits.
+  void poll();
+  bool plan_stale() const { return plan_dirty_; }      // settings changed since the request
+  bool plan_pending() const;                             // the newest request is not answered yet
+  std::uint64_t submitted_id() const { return submitted_; }
+  std::shared_ptr<const PublishedPlan> plan() const { return adopted_; }
+  // The settings the adopted plan was requested with.
+  const Scenario* plan_settings() const;
+  Comparison& comparison() { return comparison_; }
+  const Comparison& comparison() const { return comparison_; }
+  void compare();  // the three actuator sets for the current start
+  // Re-post the comparison whenever it completes (keeps three planner threads busy: the
+  // load under which the render loop's frame rate is measured); counts the rounds.
+  bool compare_continuously = false;
+  int comparison_rounds() const { return comparison_rounds_; }
+  // For drivers without a render loop (headless, tests): blocks up to `timeout` for
+  // whatever the session is waiting on (main plan, MPC answer, comparison).
+  void wait_for_planners(std::chrono::milliseconds timeout) const;
+
+  // --- the run --------------------------------------------------------------------
+  LiveSimulation& sim() { return sim_; }
+  const LiveSimulation& sim() const { return sim_; }
+  // One frame of real time: poll(), then (unless paused) the simulation advances by
+  // wall_seconds * speed; with loop on, a trial restarts after the run's duration_s.
+  void frame(double wall_seconds);
+  // Deterministic steps (the script's `run`): poll(), then advance_lockstep.
+  int lockstep(int max_steps);
+  void reset();                        // the trial from x0 again
+  void step_once();                    // one control step (while paused)
+  bool paused = false;
+  bool loop = true;
+  double speed = 1.0;                  // simulated seconds per wall second
+
+  // --- messages -------------------------------------------------------------------
+  const std::string& error() const { return error_; }
+  const std::string& message() const { return message_; }
+  void set_error(const std::string& text) { error_ = text; }
+  void set_message(const std::string& text) { message_ = text; }
+  void clear_error() { error_.clear(); }
+
+ private:
+  bool apply_with_model(const Scenario& next, ModelPtr loaded);
+  void rebuild_plant();
+  void start_trial();
+
+  Scenario settings_;
+  PlannerOptions options_;
+  ModelPtr base_;
+  ModelPtr plant_;
+  int model_generation_ = 0, plant_generation_ = 0;
+
+  // The threads outlive the simulation and the plans that use them.
+  PlannerThread main_planner_;
+  PlannerThread mpc_planner_;
+  Comparison comparison_;
+  LiveSimulation sim_;
+
+  std::uint64_t submitted_ = 0;
+  std::map<std::uint64_t, Scenario> requested_settings_;  // by request id, pruned
+  std::shared_ptr<const PublishedPlan> adopted_;
+  int comparison_rounds_ = 0;
+  bool plan_dirty_ = false;
+  bool trial_dirty_ = false;
+
+  std::string error_, message_;
+};
+
+}  // namespace has::studio

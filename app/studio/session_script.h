@@ -1,0 +1,115 @@
+// A scripted studio session: a small text file of commands, one a line, that drives the
+// studio exactly as the panel and the keys would (tests, the screenshots in docs/, FPS
+// measurements). `#` starts a comment. Paths are relative to the working directory.
+//
+//   preset case1|case2          x0 of the paper's Case 1 or Case 2
+//   set KEY VALUE...            any scenario key: `set Wu 0.1 0.1 0.0001`, `set dt 0.005`,
+//                               `set actuators motor`, `set disturbance {"kind": "impulse",
+//                               "time_s": 0.5, "torque": 3}` (numbers, a word, or JSON)
+//   mask motor|pneumatic|hybrid the actuator set
+//   mode open_loop|feedback|mpc the run mode
+//   param NAME VALUE|reset      a Table I parameter of the simulated plant
+//   planner escape|auto|plant on|off, planner iterations N
+//   replan                      post the plan request and wait for the plan
+//   compare                     plan the three actuator sets and wait for them
+//   compare loop|stop           re-plan them whenever they are done (a planner load)
+//   wait                        wait for every outstanding plan
+//   run SECONDS                 simulate deterministically (waits for every MPC re-plan)
+//   play SECONDS                run in real time for SECONDS of wall time (frames drawn)
+//   push TORQUE SECONDS         push the joint, as a Ctrl-drag would
+//   pause | resume | reset | step [N] | speed X | loop on|off
+//   camera AZIMUTH ELEVATION DISTANCE
+//   show plots|ghosts|trace|overlay on|off   (view elements)
+//   show plan|run|task|cost|plant|disturbance|files|view on|off   (open a panel section)
+//   screenshot FILE.png | record FILE.mp4 | record stop
+//   save FILE.json | load FILE.json | model FILE.xml | status FILE.json
+//   quit
+//
+// A line the studio cannot understand (unknown command, wrong arguments, a value the
+// settings refuse) is a ScriptError naming the line: the script stops. A file that
+// fails to load or write is not: it shows in the session's error(), as in the panel,
+// and the script goes on (so a test can check what the user would see).
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/studio/session.h"
+
+namespace has::studio {
+
+class ScriptError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ScriptCommand {
+  int line = 0;
+  std::vector<std::string> words;  // words[0] is the command
+};
+
+// Splits and checks every line (command names and argument counts); throws ScriptError
+// as `SOURCE:LINE: message`.
+std::vector<ScriptCommand> parse_script(const std::string& text, const std::string& source);
+std::vector<ScriptCommand> load_script(const std::string& path);
+
+// What a script needs from the driver that owns the pictures (window or headless).
+class ScriptHost {
+ public:
+  virtual ~ScriptHost() = default;
+  // A PNG of the studio as it is now; a failure goes to the session's error().
+  virtual void screenshot(const std::string& path) = 0;
+  virtual void record_start(const std::string& path) = 0;
+  virtual void record_stop() = 0;
+  // True while a request above is still being carried out (a window captures at its next
+  // frame); the script waits.
+  virtual bool busy() const { return false; }
+  // Lockstep runs advance at most this many steps per tick, then call lockstep_advanced()
+  // (a headless recording takes its frames there).
+  virtual int lockstep_chunk() const { return 1 << 20; }
+  virtual void lockstep_advanced() {}
+  virtual void begin_play() {}                                  // `play` starts: measure
+  virtual nlohmann::json frame_stats() const { return nullptr; }
+  // `show NAME on|off`; false for a name the host does not know.
+  virtual bool show(const std::string& name, bool on) = 0;
+  virtual void camera(double azimuth, double elevation, double distance) = 0;
+};
+
+class ScriptRunner {
+ public:
+  ScriptRunner(std::vector<ScriptCommand> commands, std::string source);
+
+  enum class State { kWaiting, kDone };
+  // Carries out commands until one has to wait (for the planner, simulated or wall
+  // time, or the host) or the script ends (or quits). Throws ScriptError.
+  State tick(StudioSession& session, ScriptHost& host);
+  // A `play` is running: the driver advances the session in real time and draws frames.
+  bool realtime() const { return play_until_.has_value(); }
+  // Lockstep: the session is waiting for a planner (a driver without frames may block).
+  bool waiting_for_planner() const { return waiting_for_planner_; }
+  std::size_t position() const { return next_; }
+  bool quit_requested() const { return quit_; }
+
+ private:
+  void begin(const ScriptCommand& c, StudioSession& s, ScriptHost& host);
+  bool finished(const ScriptCommand& c, StudioSession& s, ScriptHost& host);
+  [[noreturn]] void fail(const ScriptCommand& c, const std::string& message) const;
+
+  std::vector<ScriptCommand> commands_;
+  std::string source_;
+  std::size_t next_ = 0;
+  bool started_ = false;  // commands_[next_] has begun
+  bool quit_ = false;
+  bool waiting_for_planner_ = false;
+  long steps_left_ = 0;
+  std::optional<double> run_seconds_;
+  std::optional<std::chrono::steady_clock::time_point> play_until_;
+};
+
+}  // namespace has::studio

@@ -1,0 +1,85 @@
+// What the window and the headless driver share: drawing a frame of the studio and
+// carrying out what the panel, the keys or the script ask of the pixels (screenshots,
+// recording), plus the frame-rate measurement. It is the script's ScriptHost.
+//
+// In a window, frames come from the render loop: a screenshot is taken at the next
+// frame (the script waits for it). Headless (`immediate`), there is no loop: a
+// screenshot draws its frames on the spot, and a recording draws one per video frame
+// of simulated time as a lockstep run advances.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "app/studio/recorder.h"
+#include "app/studio/session.h"
+#include "app/studio/session_script.h"
+#include "app/studio/studio_ui.h"
+
+namespace has::studio {
+
+struct FrameStats {
+  long frames = 0;
+  double seconds = 0.0;        // wall time from the first frame to the last
+  double worst_frame_ms = 0.0;
+  nlohmann::json to_json() const;
+};
+
+class StudioHost final : public ScriptHost {
+ public:
+  // new_frame: the back-ends' NewFrame calls (and, headless, io.DeltaTime), run before
+  // every frame is drawn.
+  StudioHost(StudioSession& session, StudioUi& ui, bool immediate, std::function<void()> new_frame);
+  ~StudioHost() override;
+
+  // Draws one frame into the current framebuffer and then does what is due: the panel's
+  // requests, a pending screenshot, the recording's frames, the statistics.
+  void draw_frame(int fb_width, int fb_height);
+  // The size frames drawn on the host's own initiative (headless) have.
+  void set_framebuffer_size(int width, int height) {
+    fb_width_ = width;
+    fb_height_ = height;
+  }
+  const FrameStats& stats() const { return play_stats_; }
+  double fps() const;  // over the last second or so, for the panel
+  // Finishes a recording still running (at exit); the result goes to the session.
+  void finish_recording();
+
+  // ScriptHost
+  void screenshot(const std::string& path) override;
+  void record_start(const std::string& path) override;
+  void record_stop() override;
+  bool busy() const override { return shot_.has_value() || record_.has_value(); }
+  int lockstep_chunk() const override;
+  void lockstep_advanced() override;
+  void begin_play() override;
+  nlohmann::json frame_stats() const override;
+  bool show(const std::string& name, bool on) override;
+  void camera(double azimuth, double elevation, double distance) override;
+
+ private:
+  void capture(const std::string& path);
+  void start_recording(const std::string& path);
+  void count_frame();
+
+  StudioSession& session_;
+  StudioUi& ui_;
+  bool immediate_;
+  std::function<void()> new_frame_;
+  int fb_width_ = 0, fb_height_ = 0;
+  std::optional<std::string> shot_;
+  int shot_frames_left_ = 0;
+  std::optional<std::string> record_;  // starts after the next frame: the view's size is known then
+  StudioRecorder recorder_;
+
+  using Clock = std::chrono::steady_clock;
+  std::optional<Clock::time_point> last_frame_;
+  FrameStats play_stats_;  // since the last begin_play (or the start)
+  Clock::time_point fps_since_ = Clock::now();
+  long fps_frames_ = 0;
+  double fps_ = 0.0;
+};
+
+}  // namespace has::studio

@@ -1,0 +1,26 @@
+// The studio's figures, after the paper's: time courses like Fig. 4 (theta, omega, the
+// motor voltage vm, the valve voltages vv1 and vv2, the pressures, and the torque split
+// tau_a vs tau_m) and the phase plane like Fig. 3, each with the plan (thin, blue or
+// pale) beside the trial executed so far (solid), and in the phase plane the three
+// actuator sets of a comparison when one has been made.
+#pragma once
+
+#include <imgui.h>
+
+#include "app/studio/session.h"
+
+namespace has::studio {
+
+class StudioPlots {
+ public:
+  // Draws the figures as one fixed ImGui window at `pos` with `size`.
+  void draw(const StudioSession& session, ImVec2 pos, ImVec2 size);
+
+ private:
+  const PlantParameters& plant(const StudioSession& session);
+
+  int plant_generation_ = -1;
+  PlantParameters plant_;
+};
+
+}  // namespace has::studio

@@ -1,0 +1,320 @@
+#include "app/studio/studio_view.h"
+
+#include <GL/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "engine/trajectory.h"
+#include "model/reference_dynamics.h"
+#include "render/render_error.h"
+
+namespace has::studio {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+// Trace colours: the plan in the ghosts' blue, the executed path in a warm orange.
+constexpr Rgba kPlannedTrace = {0.20f, 0.45f, 0.95f, 0.9f};
+constexpr Rgba kExecutedTrace = {0.90f, 0.35f, 0.05f, 1.0f};
+constexpr int kMaxTraceSegments = 240;
+constexpr double kMinTraceSegment = 0.002;  // m: a resting foot adds no segments
+constexpr int kGhostEverySteps = 10;  // a ghost per tenth of a second at dt = 0.01
+constexpr int kMaxGeoms = 4000;
+
+// The free camera that frames the ankle like the MJCF's "side" camera, a little closer.
+void frame_ankle(mjvCamera* cam) {
+  cam->type = mjCAMERA_FREE;
+  cam->lookat[0] = 0.0;
+  cam->lookat[1] = 0.0;
+  cam->lookat[2] = 0.25;
+  cam->azimuth = 90.0;
+  cam->elevation = -5.0;
+  cam->distance = 3.7;
+}
+
+// Thinned evenly to at most n + 1 points, keeping the first and the last.
+std::vector<double> thinned(const std::vector<double>& v, int n) {
+  if (static_cast<int>(v.size()) <= n + 1) return v;
+  std::vector<double> out;
+  for (int i = 0; i <= n; ++i)
+    out.push_back(v[static_cast<std::size_t>(std::lround(static_cast<double>(i) * (v.size() - 1) / n))]);
+  return out;
+}
+
+}  // namespace
+
+StudioView::StudioView(bool offscreen, int width, int height)
+    : offscreen_(offscreen), width_(width), height_(height) {
+  mjr_defaultContext(&con_);
+  mjv_defaultOption(&option_);
+  std::fill(std::begin(option_.sitegroup), std::end(option_.sitegroup), mjtByte{0});
+  mjv_defaultPerturb(&perturb_);
+  mjv_defaultCamera(&camera_);
+  frame_ankle(&camera_);
+}
+
+StudioView::~StudioView() {
+  if (con_made_) mjr_freeContext(&con_);
+}
+
+void StudioView::rebuild(const StudioSession& session) {
+  if (con_made_) mjr_freeContext(&con_);
+  con_made_ = false;
+  scene_.reset();
+  model_.reset(mj_copyModel(nullptr, session.plant_model()));
+  if (!model_) throw RenderError("view: could not copy the model");
+  // Software rendering pays for every pixel of MuJoCo's offscreen buffer: make it the
+  // frame's size when drawing offscreen, and small when drawing into a window.
+  model_->vis.global.offwidth = offscreen_ ? width_ : 256;
+  model_->vis.global.offheight = offscreen_ ? height_ : 256;
+  model_->vis.quality.offsamples = 0;
+  idle_.reset(mj_makeData(model_.get()));
+  kinematics_.reset(mj_makeData(model_.get()));
+  scene_ = std::make_unique<AnkleScene>(model_.get(), kMaxGeoms);
+  // The view takes about two thirds of the frame's height: the overlay's text at 100 %
+  // up to full HD, larger beyond.
+  mjr_makeContext(model_.get(), &con_, height_ > 1100 ? mjFONTSCALE_150 : mjFONTSCALE_100);
+  con_made_ = true;
+  if (offscreen_ && (con_.offFBO == 0 || con_.offWidth < width_ || con_.offHeight < height_))
+    throw RenderError("view: MuJoCo could not allocate a " + std::to_string(width_) + "x" +
+                      std::to_string(height_) + " offscreen framebuffer");
+  bind_framebuffer();
+  joint_ = model_->njnt > 0 ? 0 : -1;
+  foot_ = mj_name2id(model_.get(), mjOBJ_GEOM, "foot");
+  mjv_defaultPerturb(&perturb_);
+  model_generation_ = session.model_generation();
+  plant_generation_ = session.plant_generation();
+}
+
+void StudioView::sync(const StudioSession& session) {
+  if (model_generation_ != session.model_generation() || !model_) rebuild(session);
+  if (plant_generation_ != session.plant_generation()) {
+    write_plant_parameters(read_plant_parameters(session.plant_model()), model_.get());
+    scene_->refresh_parameters();
+    plant_generation_ = session.plant_generation();
+  }
+}
+
+void StudioView::bind_framebuffer() {
+  if (con_made_) mjr_setBuffer(offscreen_ ? mjFB_OFFSCREEN : mjFB_WINDOW, &con_);
+}
+
+mjData* StudioView::shown_data(StudioSession& session) {
+  if (session.sim().started()) return session.sim().data();
+  // Before the first plan: the start of the settings, at rest.
+  mj_resetData(model_.get(), idle_.get());
+  write_state(model_.get(), session.settings().x0, idle_.get());
+  mj_forward(model_.get(), idle_.get());
+  return idle_.get();
+}
+
+Vec3 StudioView::tip_at(double theta, double front) {
+  mjData* d = kinematics_.get();
+  if (joint_ >= 0) d->qpos[model_->jnt_qposadr[joint_]] = theta;
+  mj_kinematics(model_.get(), d);
+  if (foot_ < 0) {
+    const int body = joint_ >= 0 ? model_->jnt_bodyid[joint_] : 0;
+    return Vec3(d->xipos[3 * body], d->xipos[3 * body + 1], d->xipos[3 * body + 2]);
+  }
+  // Just beyond the foot's end and in front of it, so the line is not hidden inside.
+  const mjtNum local[3] = {model_->geom_size[3 * foot_] + 0.03, -0.1 - front, 0.0};
+  mjtNum world[3];
+  mju_rotVecMat(world, local, d->geom_xmat + 9 * foot_);
+  return Vec3(d->geom_xpos[3 * foot_] + world[0], d->geom_xpos[3 * foot_ + 1] + world[1],
+              d->geom_xpos[3 * foot_ + 2] + world[2]);
+}
+
+void StudioView::add_trace(const std::vector<double>& thetas, const Rgba& colour, double width, double front) {
+  mjvScene* scn = scene_->scene();
+  const std::vector<double> points = thinned(thetas, kMaxTraceSegments);
+  Vec3 previous = Vec3::Zero();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3 p = tip_at(points[i], front);
+    if (i > 0 && (p - previous).norm() < kMinTraceSegment) continue;  // keep `previous`
+    if (i > 0 && scn->ngeom < scn->maxgeom) {
+      // Lines, not capsules: a capsule is hundreds of triangles, and a few hundred of
+      // them more than halved the frame rate under software rendering (measured).
+      mjvGeom* g = scn->geoms + scn->ngeom++;
+      mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, colour.data());
+      mjv_makeConnector(g, mjGEOM_LINE, width, previous[0], previous[1], previous[2], p[0], p[1], p[2]);
+      g->objtype = mjOBJ_UNKNOWN;
+      g->objid = -1;
+      g->category = mjCAT_DECOR;
+      g->segid = scn->ngeom - 1;
+      g->emission = 0.3f;
+    }
+    previous = p;
+  }
+}
+
+void StudioView::add_perturbation_marker(const mjData* d) {
+  if (!perturb_.active || perturb_.select <= 0) return;
+  mjvScene* scn = scene_->scene();
+  const int b = perturb_.select;
+  mjtNum from[3];
+  mju_rotVecMat(from, perturb_.localpos, d->xmat + 9 * b);
+  mju_addTo3(from, d->xpos + 3 * b);
+  const float pink[4] = {1.0f, 0.3f, 0.6f, 1.0f};
+  if (scn->ngeom + 2 > scn->maxgeom) return;
+  mjvGeom* line = scn->geoms + scn->ngeom++;
+  mjv_initGeom(line, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, pink);
+  mjv_makeConnector(line, mjGEOM_CAPSULE, 0.01, from[0], from[1], from[2], perturb_.refpos[0],
+                    perturb_.refpos[1], perturb_.refpos[2]);
+  line->category = mjCAT_DECOR;
+  mjvGeom* ball = scn->geoms + scn->ngeom++;
+  const mjtNum size[3] = {0.035, 0.035, 0.035};
+  mjv_initGeom(ball, mjGEOM_SPHERE, size, perturb_.refpos, nullptr, pink);
+  ball->category = mjCAT_DECOR;
+}
+
+void StudioView::highlight_selection() {
+  if (perturb_.select <= 0) return;
+  mjvScene* scn = scene_->scene();
+  for (int i = 0; i < scn->ngeom; ++i) {
+    mjvGeom& g = scn->geoms[i];
+    if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < model_->ngeom &&
+        model_->geom_bodyid[g.objid] == perturb_.select)
+      g.emission = std::max(g.emission, 0.35f);
+  }
+}
+
+OverlayInfo StudioView::overlay_info(const StudioSession& session) const {
+  OverlayInfo info;
+  const Scenario& s = session.settings();
+  info.title = (s.name.empty() ? std::string("ankle") : s.name) + " - " +
+               std::string(to_string(s.actuators)) + " - " + std::string(to_string(s.run.mode));
+  info.target_theta = s.x_des[kTheta];
+  if (const auto plan = session.plan()) info.cost = plan->result.best.cost;
+  const LiveSimulation& sim = session.sim();
+  if (!sim.started()) return info;
+  info.time = sim.time();
+  const std::vector<ExecutedStep>& h = sim.history();
+  // The figure shows the last few seconds; older samples would only cost time.
+  const double from = sim.time() - OverlayStyle{}.history_window - 0.1;
+  for (const ExecutedStep& step : h) {
+    if (step.t < from) continue;
+    info.history_t.push_back(step.t);
+    info.history_tau_a.push_back(step.torques.tau_a);
+    info.history_tau_m.push_back(step.torques.tau_m);
+  }
+  if (!h.empty()) {
+    info.tau_a = h.back().torques.tau_a;
+    info.tau_m = h.back().torques.tau_m;
+  }
+  return info;
+}
+
+void StudioView::render(StudioSession& session, const mjrRect& viewport, const ViewOptions& options) {
+  sync(session);
+  if (viewport.width <= 0 || viewport.height <= 0) return;
+  mjData* d = shown_data(session);
+  const LiveSimulation& sim = session.sim();
+
+  std::vector<double> ghosts;
+  if (options.ghosts && sim.started()) {
+    const Trajectory& plan = sim.active_plan();
+    const int j0 = sim.step_index() - sim.active_offset();
+    for (int j = std::max(0, j0) + kGhostEverySteps; j < static_cast<int>(plan.states.size());
+         j += kGhostEverySteps)
+      ghosts.push_back(plan.states[j][kTheta]);
+  }
+  scene_->update(d, ghosts, session.settings().x_des[kTheta]);
+  mjv_updateCamera(model_.get(), d, &camera_, scene_->scene());
+
+  if (options.trace && sim.started()) {
+    std::vector<double> planned, executed;
+    for (const State& x : sim.active_plan().states) planned.push_back(x[kTheta]);
+    for (const ExecutedStep& step : sim.history()) executed.push_back(step.x[kTheta]);
+    executed.push_back(sim.state()[kTheta]);
+    // Line widths in pixels; the executed path a little nearer the default camera, so
+    // that it stays visible where it follows the plan exactly.
+    add_trace(planned, kPlannedTrace, 3.0, 0.0);
+    add_trace(executed, kExecutedTrace, 3.0, 0.02);
+  }
+  highlight_selection();
+  add_perturbation_marker(d);
+
+  bind_framebuffer();
+  mjr_render(viewport, scene_->scene(), &con_);
+  if (options.overlay) {
+    OverlayScene facts;
+    facts.theta = scene_->theta();
+    facts.ghosts = !ghosts.empty();
+    overlay_.draw(overlay_info(session), facts, viewport, con_);
+  }
+  // mjr_render may leave another texture unit active (shadows, skybox, reflections);
+  // ImGui's OpenGL2 back-end draws on unit 0 and shows nothing otherwise.
+  glActiveTexture(GL_TEXTURE0);
+}
+
+void StudioView::drag_camera(int button, bool shift, double dx, double dy) {
+  if (!scene_) return;
+  int action = mjMOUSE_ZOOM;
+  if (button == 0) action = shift ? mjMOUSE_ROTATE_H : mjMOUSE_ROTATE_V;
+  if (button == 1) action = shift ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V;
+  mjv_moveCamera(model_.get(), action, dx, dy, scene_->scene(), &camera_);
+}
+
+void StudioView::scroll(double dy) {
+  if (scene_) mjv_moveCamera(model_.get(), mjMOUSE_ZOOM, 0.0, -0.05 * dy, scene_->scene(), &camera_);
+}
+
+std::string StudioView::select(StudioSession& session, double relx, double rely, double aspect) {
+  if (!scene_) return {};
+  mjData* d = shown_data(session);
+  mjtNum point[3];
+  int geom = -1, skin = -1;
+  const int body = mjv_select(model_.get(), d, &option_, aspect, relx, rely, scene_->scene(), point,
+                              &geom, &skin);
+  if (body <= 0) {
+    perturb_.select = 0;
+    return {};
+  }
+  perturb_.select = body;
+  perturb_.skinselect = -1;
+  // The clicked point in the body's frame: where the perturbation spring attaches.
+  mjtNum offset[3];
+  mju_sub3(offset, point, d->xpos + 3 * body);
+  mju_mulMatTVec(perturb_.localpos, d->xmat + 9 * body, offset, 3, 3);
+  return selected_name();
+}
+
+void StudioView::begin_perturb(StudioSession& session, bool rotate, double relx, double rely,
+                               double aspect) {
+  if (!scene_ || !session.sim().started()) return;
+  if (perturb_.select <= 0) select(session, relx, rely, aspect);
+  if (perturb_.select <= 0) return;
+  perturb_.active = rotate ? mjPERT_ROTATE : mjPERT_TRANSLATE;
+  mjv_initPerturb(model_.get(), session.sim().data(), scene_->scene(), &perturb_);
+  session.sim().set_perturbation(perturb_);
+}
+
+void StudioView::move_perturb(StudioSession& session, bool rotate, double dx, double dy) {
+  if (!perturb_.active || !session.sim().started()) return;
+  const int action = rotate ? mjMOUSE_ROTATE_V : mjMOUSE_MOVE_V;
+  mjv_movePerturb(model_.get(), session.sim().data(), action, dx, dy, scene_->scene(), &perturb_);
+  session.sim().set_perturbation(perturb_);
+}
+
+void StudioView::end_perturb(StudioSession& session) {
+  perturb_.active = 0;
+  session.sim().set_perturbation(std::nullopt);
+}
+
+std::string StudioView::selected_name() const {
+  if (!model_ || perturb_.select <= 0 || perturb_.select >= model_->nbody) return {};
+  const char* name = mj_id2name(model_.get(), mjOBJ_BODY, perturb_.select);
+  return name ? name : "body " + std::to_string(perturb_.select);
+}
+
+void StudioView::set_camera(double azimuth, double elevation, double distance) {
+  camera_.azimuth = azimuth;
+  camera_.elevation = elevation;
+  camera_.distance = std::max(0.1, distance);
+}
+
+void StudioView::reset_camera() { frame_ankle(&camera_); }
+
+}  // namespace has::studio

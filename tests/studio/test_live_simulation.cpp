@@ -1,0 +1,173 @@
+// The studio's incremental stepper against the batch simulator it must agree with:
+// stepped in lockstep, a trial is run_closed_loop's run, step for step and bit for bit,
+// in all three run modes (MPC re-plans on a planner thread); stepped in real time it
+// never posts an MPC request while one is still unanswered; and the time bookkeeping
+// of advance() (remainder carried, at most max_steps) holds.
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "app/planning.h"
+#include "app/studio/live_simulation.h"
+#include "app/studio/plan_request.h"
+#include "studio_test_support.h"
+
+namespace has::studio {
+namespace {
+
+struct Fixture {
+  Scenario scenario = test::short_case(1);
+  ModelPtr model = load_scenario_model(scenario);
+  PlannerThread main_planner;
+  std::shared_ptr<const PublishedPlan> plan;
+
+  explicit Fixture(RunMode mode) {
+    scenario.run.mode = mode;
+    scenario.run.replan_every = 3;
+    scenario.run.disturbance = {Disturbance::Kind::kImpulse, 0.55, 3.0, 0.05};
+    const std::uint64_t id = main_planner.submit(make_plan_request(scenario, model.get(), PlannerOptions{}));
+    plan = main_planner.wait_for(id, std::chrono::minutes(3));
+  }
+
+  TrialSetup setup() const {
+    TrialSetup t;
+    t.plant = model.get();
+    t.plan = plan;
+    t.mode = scenario.run.mode;
+    t.replan_every = scenario.run.replan_every;
+    t.disturbance = scenario.run.disturbance;
+    return t;
+  }
+
+  ClosedLoopResult reference() const {
+    ClosedLoopSettings settings;
+    settings.mode = scenario.run.mode;
+    settings.duration_s = scenario.run.duration_s;
+    settings.replan_every = scenario.run.replan_every;
+    settings.disturbance = scenario.run.disturbance;
+    const std::unique_ptr<DynamicsModel> planner = make_dynamics(scenario, model.get());
+    return run_closed_loop(model.get(), plan->request.problem, plan->result.best.plan, *planner, settings);
+  }
+};
+
+// Runs the trial in lockstep to `steps`, blocking on the MPC planner as a headless
+// driver does.
+void run_lockstep(LiveSimulation& sim, PlannerThread& mpc, int steps) {
+  while (sim.step_index() < steps) {
+    sim.advance_lockstep(steps - sim.step_index());
+    if (const auto id = sim.waiting_for()) {
+      ASSERT_TRUE(mpc.wait_for(*id, std::chrono::minutes(1))) << "no answer";
+    }
+  }
+}
+
+class LockstepTrial : public ::testing::TestWithParam<RunMode> {};
+
+TEST_P(LockstepTrial, EqualsRunClosedLoopStepForStep) {
+  Fixture f(GetParam());
+  ASSERT_TRUE(f.plan) << "the plan did not arrive";
+  const ClosedLoopResult expected = f.reference();
+  ASSERT_EQ(expected.steps.size(), 80u) << "0.8 s at dt 0.01, beyond the 0.5 s horizon";
+
+  PlannerThread mpc;
+  LiveSimulation sim(&mpc);
+  sim.start(f.setup());
+  run_lockstep(sim, mpc, static_cast<int>(expected.steps.size()));
+  ASSERT_EQ(sim.history().size(), expected.steps.size());
+  for (std::size_t k = 0; k < expected.steps.size(); ++k) {
+    const ExecutedStep& a = sim.history()[k];
+    const ExecutedStep& b = expected.steps[k];
+    ASSERT_EQ(a.t, b.t) << k;
+    for (int i = 0; i < kStateDim; ++i) ASSERT_EQ(a.x[i], b.x[i]) << "step " << k << " state " << i;
+    for (int i = 0; i < kControlDim; ++i) ASSERT_EQ(a.u[i], b.u[i]) << "step " << k << " control " << i;
+    ASSERT_EQ(a.disturbance, b.disturbance) << k;
+  }
+  for (int i = 0; i < kStateDim; ++i) EXPECT_EQ(sim.state()[i], expected.final_state[i]);
+  if (GetParam() == RunMode::kMpc) {
+    EXPECT_EQ(sim.mpc_stats().replans, expected.replans);
+    EXPECT_GT(sim.mpc_stats().replans, 20);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, LockstepTrial,
+                         ::testing::Values(RunMode::kOpenLoop, RunMode::kFeedback, RunMode::kMpc),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
+
+TEST(LiveSimulation, RealTimeMpcPostsOnlyWhenTheLastRequestIsAnswered) {
+  Fixture f(RunMode::kMpc);
+  ASSERT_TRUE(f.plan);
+  PlannerThread mpc;
+  LiveSimulation sim(&mpc);
+  TrialSetup setup = f.setup();
+  setup.replan_every = 1;
+  sim.start(setup);
+  for (int k = 0; k < 60; ++k) {
+    ASSERT_EQ(sim.advance(sim.dt(), 1), 1);
+    // At most one request is ever outstanding: a latest-wins planner would otherwise
+    // cancel every solve before it could answer.
+    EXPECT_LE(sim.mpc_stats().requests, sim.mpc_stats().replans + 1) << k;
+  }
+  EXPECT_GE(sim.mpc_stats().requests, 1);
+  EXPECT_EQ(mpc.superseded_count(), 0u) << "a request was posted over an unanswered one";
+}
+
+TEST(LiveSimulation, AdvanceCarriesTheRemainderAndCapsTheSteps) {
+  Fixture f(RunMode::kFeedback);
+  ASSERT_TRUE(f.plan);
+  PlannerThread mpc;
+  LiveSimulation sim(&mpc);
+  sim.start(f.setup());
+  EXPECT_EQ(sim.advance(0.015, 100), 1);  // 1.5 steps: one now, half a step owed
+  EXPECT_EQ(sim.advance(0.005, 100), 1);  // the owed half completes the second
+  EXPECT_EQ(sim.step_index(), 2);
+  EXPECT_EQ(sim.advance(10.0, 7), 7) << "a slow frame is capped";
+  EXPECT_EQ(sim.advance(0.0, 100), 1) << "and owes at most one step afterwards";
+  sim.restart();
+  EXPECT_EQ(sim.step_index(), 0);
+  EXPECT_TRUE(sim.history().empty());
+  EXPECT_EQ(sim.state(), f.plan->request.problem.x0);
+}
+
+TEST(LiveSimulation, PushAddsTheTorqueForItsDuration) {
+  Fixture f(RunMode::kOpenLoop);
+  ASSERT_TRUE(f.plan);
+  PlannerThread mpc;
+  LiveSimulation sim(&mpc);
+  TrialSetup setup = f.setup();
+  setup.disturbance = {};
+  sim.start(setup);
+  sim.advance_lockstep(5);
+  sim.push(2.5, 0.03);
+  sim.advance_lockstep(5);
+  const auto& h = sim.history();
+  for (int k = 0; k < 10; ++k) EXPECT_EQ(h[k].disturbance, k >= 5 && k < 8 ? 2.5 : 0.0) << k;
+}
+
+TEST(LiveSimulation, APerturbationMovesThePlant) {
+  Fixture f(RunMode::kOpenLoop);
+  ASSERT_TRUE(f.plan);
+  PlannerThread mpc;
+  LiveSimulation free_run(&mpc), pushed(&mpc);
+  TrialSetup setup = f.setup();
+  setup.disturbance = {};
+  free_run.start(setup);
+  pushed.start(setup);
+  // A spring pulling the link's body sideways, as a Ctrl+right drag would.
+  mjvPerturb pert;
+  mjv_defaultPerturb(&pert);
+  pert.select = mj_name2id(pushed.model(), mjOBJ_BODY, "link");
+  ASSERT_GT(pert.select, 0);
+  pert.active = mjPERT_TRANSLATE;
+  const mjData* d = pushed.data();
+  for (int i = 0; i < 3; ++i) pert.refpos[i] = d->xipos[3 * pert.select + i];
+  pert.refpos[0] += 0.5;
+  pert.scale = 1.0;
+  pushed.set_perturbation(pert);
+  free_run.advance_lockstep(20);
+  pushed.advance_lockstep(20);
+  EXPECT_GT(std::abs(pushed.state()[kTheta] - free_run.state()[kTheta]), 1e-3);
+  for (int k = 0; k < 20; ++k) EXPECT_EQ(pushed.history()[k].u, free_run.history()[k].u) << "open loop";
+}
+
+}  // namespace
+}  // namespace has::studio
