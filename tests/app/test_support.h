@@ -94,12 +94,14 @@ struct Exited {
   std::string out, err;
 };
 
-// Runs hybrid-studio with the (already quoted) arguments; stdout and stderr go to
-// files in `tmp`, outside any output folder the test looks at.
-inline Exited studio(const std::string& arguments, const TempFolder& tmp) {
+// Runs hybrid-studio with the (already quoted) arguments, after `prefix` (environment
+// assignments, a wrapper such as xvfb-run); stdout and stderr go to files in `tmp`,
+// outside any output folder the test looks at.
+inline Exited studio(const std::string& arguments, const TempFolder& tmp,
+                     const std::string& prefix = "") {
   const std::string out = tmp / "_stdout.txt", err = tmp / "_stderr.txt";
-  const std::string command = quoted(HAS_STUDIO_EXE) + " " + arguments + " >" + quoted(out) +
-                              " 2>" + quoted(err) + " </dev/null";
+  const std::string command = prefix + quoted(HAS_STUDIO_EXE) + " " + arguments + " >" +
+                              quoted(out) + " 2>" + quoted(err) + " </dev/null";
   const int status = std::system(command.c_str());
   Exited run;
   if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);

@@ -39,16 +39,7 @@ inline bool settle(studio::StudioSession& s, bool comparison = false) {
 // 1280x800 screen; stdout and stderr go to files in `tmp`.
 inline Exited run_studio(const std::string& arguments, const TempFolder& tmp, bool xvfb,
                          const std::string& env = "") {
-  const std::string out = tmp / "_stdout.txt", err = tmp / "_stderr.txt";
-  const std::string prefix = xvfb ? "xvfb-run -a -s '-screen 0 1280x800x24' " : "";
-  const std::string command = env + prefix + quoted(HAS_STUDIO_EXE) + " " + arguments + " >" +
-                              quoted(out) + " 2>" + quoted(err) + " </dev/null";
-  const int status = std::system(command.c_str());
-  Exited run;
-  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  run.out = read_text(out);
-  run.err = read_text(err);
-  return run;
+  return studio(arguments, tmp, env + (xvfb ? "xvfb-run -a -s '-screen 0 1280x800x24' " : ""));
 }
 
 }  // namespace has::test
