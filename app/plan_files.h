@@ -14,7 +14,9 @@ namespace has {
 
 // The summary as JSON text: cost, iterations, converged, termination, solve_ms, Um,
 // Ua, final_state, the starts tried, the cost history, and the settings (the
-// scenario in the scenario-file schema).
+// scenario in the scenario-file schema). `iterations` counts the winning start's ILQG
+// iterations over all its continuation stages; `cost_history` is that of its last
+// stage (the one under the requested slack law), whose costs are comparable.
 std::string plan_summary_json(const PlanOutcome& outcome);
 std::string plan_trajectory_csv(const PlanOutcome& outcome);
 
