@@ -45,7 +45,7 @@ class IlqgSolver {
   double feedforward_size() const;
   void increase_mu();
   void decrease_mu();
-  void finish(IlqgTermination reason);
+  void finish(IlqgTermination reason, bool derivatives_current);
 
   DynamicsModel& dynamics_;
   const OptimalControlProblem& problem_;
@@ -177,11 +177,11 @@ void IlqgSolver::decrease_mu() {
 // The returned gains belong to a backward pass at the final trajectory, unregularised
 // (mu = 0, raised only if that pass fails): the solver's mu may end large under the
 // hard slack law, and gains computed with it would track little but the pressures.
-void IlqgSolver::finish(IlqgTermination reason) {
+void IlqgSolver::finish(IlqgTermination reason, bool derivatives_current) {
   result_.termination = reason;
   result_.mu = mu_;
   if (reason != IlqgTermination::kNonFiniteStart && reason != IlqgTermination::kCancelled) {
-    linearize_all();
+    if (!derivatives_current) linearize_all();
     ExpectedDecrease unused;
     mu_ = 0.0;
     dmu_ = 1.0;
@@ -200,7 +200,7 @@ IlqgResult IlqgSolver::solve(const std::vector<Control>& initial_controls) {
   plan.states = rollout(dynamics_, problem_.x0, plan.controls);
   result_.timing.rollout_ms = ms_since(start);
   if (!all_finite(plan.states)) {
-    finish(IlqgTermination::kNonFiniteStart);
+    finish(IlqgTermination::kNonFiniteStart, false);
     result_.solve_ms = ms_since(start);
     return result_;
   }
@@ -214,12 +214,14 @@ IlqgResult IlqgSolver::solve(const std::vector<Control>& initial_controls) {
       reason = IlqgTermination::kCancelled;
       break;
     }
-    if (need_derivatives) linearize_all();
+    if (need_derivatives) {
+      linearize_all();
+      need_derivatives = false;
+    }
     ExpectedDecrease expected;
     if (!backward_pass(&expected)) {
       increase_mu();
       if (mu_ > options_.mu_max) { reason = IlqgTermination::kNoDescent; break; }
-      need_derivatives = false;
       continue;
     }
     ++result_.iterations;
@@ -232,7 +234,6 @@ IlqgResult IlqgSolver::solve(const std::vector<Control>& initial_controls) {
     if (!line_search(expected, &new_cost)) {
       increase_mu();
       if (mu_ > options_.mu_max) { reason = IlqgTermination::kNoDescent; break; }
-      need_derivatives = false;
       continue;
     }
     const double relative = (result_.cost - new_cost) / std::max(std::abs(result_.cost), 1e-300);
@@ -244,7 +245,8 @@ IlqgResult IlqgSolver::solve(const std::vector<Control>& initial_controls) {
     need_derivatives = true;
     if (relative < options_.cost_tolerance) { reason = IlqgTermination::kCostConverged; break; }
   }
-  finish(reason);
+  // A_, B_ still belong to the final trajectory unless it changed since the last pass.
+  finish(reason, !need_derivatives);
   result_.solve_ms = ms_since(start);
   return result_;
 }
