@@ -44,6 +44,7 @@ void print_progress(std::ostream& out, int done, int total, bool terminal) {
 // Everything a run needs: the plan, the planner's model, and the simulation settings.
 struct PreparedRun {
   ModelPtr model;
+  ModelPtr drawn;  // the simulated plant (overrides applied), so flags and colours match it
   PlanOutcome plan;
   std::unique_ptr<DynamicsModel> planner;
   ClosedLoopSettings settings;
@@ -54,11 +55,9 @@ PreparedRun prepare(const Scenario& scenario, double duration_s) {
   run.model = load_scenario_model(scenario);
   run.plan = run_plan(scenario, run.model.get());
   run.planner = make_dynamics(scenario, run.model.get());
-  run.settings.mode = scenario.run.mode;
-  run.settings.duration_s = duration_s;
-  run.settings.replan_every = scenario.run.replan_every;
-  run.settings.disturbance = scenario.run.disturbance;
-  run.settings.plant = simulated_plant(read_plant_parameters(run.model.get()), scenario.run);
+  run.settings = closed_loop_settings(scenario.run, read_plant_parameters(run.model.get()), duration_s);
+  run.drawn.reset(mj_copyModel(nullptr, run.model.get()));
+  write_plant_parameters(*run.settings.plant, run.drawn.get());
   return run;
 }
 
@@ -101,9 +100,7 @@ void record_video(const Scenario& scenario, const std::string& video_path, std::
   const RunSettings& rs = scenario.run;
   // The writer checks ffmpeg and the folder before anything is simulated.
   VideoWriter video(video_path, rs.width, rs.height, rs.fps);
-  ModelPtr drawn(mj_copyModel(nullptr, run.model.get()));
-  write_plant_parameters(*run.settings.plant, drawn.get());
-  AnkleRenderer renderer(drawn.get(), rs.width, rs.height);
+  AnkleRenderer renderer(run.drawn.get(), rs.width, rs.height);
   OverlayTracker tracker = make_tracker(scenario, run.plan);
   const int total = static_cast<int>(std::floor(rs.duration_s * rs.fps + 1e-9));
   int frame = 0;
@@ -131,16 +128,14 @@ void take_screenshot(const Scenario& scenario, const std::string& png_path) {
   // Simulate through the step that starts at time_s.
   PreparedRun run = prepare(scenario, scenario.run.time_s + scenario.dt);
   const RunSettings& rs = scenario.run;
-  ModelPtr drawn(mj_copyModel(nullptr, run.model.get()));
-  write_plant_parameters(*run.settings.plant, drawn.get());
-  AnkleRenderer renderer(drawn.get(), rs.width, rs.height);
+  AnkleRenderer renderer(run.drawn.get(), rs.width, rs.height);
   OverlayTracker tracker = make_tracker(scenario, run.plan);
-  DataPtr shown(mj_makeData(drawn.get()));
+  DataPtr shown(mj_makeData(run.drawn.get()));
   const int wanted = static_cast<int>(std::lround(rs.time_s / scenario.dt));
   const auto observer = [&](const mjData* d, const ExecutedStep& step) {
     if (static_cast<int>(std::lround(step.t / scenario.dt)) > wanted) return;
     tracker.add(step);
-    mj_copyData(shown.get(), drawn.get(), d);
+    mj_copyData(shown.get(), run.drawn.get(), d);
   };
   run_closed_loop(run.model.get(), run.plan.problem, run.plan.result.best.plan, *run.planner,
                   run.settings, observer);

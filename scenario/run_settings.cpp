@@ -45,6 +45,17 @@ PlantParameters simulated_plant(const PlantParameters& base, const RunSettings& 
   return p;
 }
 
+ClosedLoopSettings closed_loop_settings(const RunSettings& run, const PlantParameters& base,
+                                        double duration_s) {
+  ClosedLoopSettings settings;
+  settings.mode = run.mode;
+  settings.duration_s = duration_s;
+  settings.replan_every = run.replan_every;
+  settings.disturbance = run.disturbance;
+  settings.plant = simulated_plant(base, run);
+  return settings;
+}
+
 std::string check_run_settings(const RunSettings& run) {
   if (!std::isfinite(run.duration_s) || !(run.duration_s > 0.0) || run.duration_s > 3600.0)
     return field("duration_s") + "must be in (0, 3600] seconds";

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/plant_parameters.h"
+#include "sim/closed_loop.h"
 #include "sim/disturbance.h"
 #include "sim/run_mode.h"
 
@@ -29,6 +30,11 @@ struct RunSettings {
 // The simulated plant: `base` with the overrides applied (ModelError-free: names and
 // values were checked when the scenario was read).
 PlantParameters simulated_plant(const PlantParameters& base, const RunSettings& run);
+
+// The batch simulation the run settings ask for (record, screenshot), lasting
+// `duration_s`, with the simulated plant `simulated_plant(base, run)`.
+ClosedLoopSettings closed_loop_settings(const RunSettings& run, const PlantParameters& base,
+                                        double duration_s);
 
 // Empty, or the first problem as `field "...": ...`.
 std::string check_run_settings(const RunSettings& run);

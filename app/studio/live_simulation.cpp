@@ -182,4 +182,15 @@ int LiveSimulation::advance_lockstep(int max_steps) {
   return taken;
 }
 
+TrialSetup trial_setup(const RunSettings& run, const mjModel* plant,
+                       std::shared_ptr<const PublishedPlan> plan) {
+  TrialSetup setup;
+  setup.plant = plant;
+  setup.plan = std::move(plan);
+  setup.mode = run.mode;
+  setup.replan_every = run.replan_every;
+  setup.disturbance = run.disturbance;
+  return setup;
+}
+
 }  // namespace has::studio

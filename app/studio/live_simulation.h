@@ -31,6 +31,7 @@
 
 #include "engine/planner_thread.h"
 #include "model/ankle_model.h"
+#include "scenario/run_settings.h"
 #include "sim/closed_loop.h"
 
 namespace has::studio {
@@ -46,6 +47,10 @@ struct TrialSetup {
   double mpc_min_horizon_s = ClosedLoopSettings{}.mpc_min_horizon_s;
   IlqgOptions mpc_ilqg = ClosedLoopSettings{}.mpc_ilqg;
 };
+
+// A trial of the scenario's run settings (mode, MPC re-plan rate, disturbance) on `plant`.
+TrialSetup trial_setup(const RunSettings& run, const mjModel* plant,
+                       std::shared_ptr<const PublishedPlan> plan);
 
 struct MpcStats {
   int replans = 0;              // MPC plans adopted this trial

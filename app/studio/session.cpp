@@ -170,14 +170,8 @@ void StudioSession::compare() {
 }
 
 void StudioSession::start_trial() {
-  TrialSetup setup;
-  setup.plant = plant_.get();
-  setup.plan = adopted_;
-  setup.mode = settings_.run.mode;
-  setup.replan_every = settings_.run.replan_every;
-  setup.disturbance = settings_.run.disturbance;
   try {
-    sim_.start(std::move(setup));
+    sim_.start(trial_setup(settings_.run, plant_.get(), adopted_));
   } catch (const std::exception& e) {
     error_ = std::string("the plan cannot be run: ") + e.what();
   }

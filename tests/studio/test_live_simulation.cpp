@@ -29,15 +29,7 @@ struct Fixture {
     plan = main_planner.wait_for(id, std::chrono::minutes(3));
   }
 
-  TrialSetup setup() const {
-    TrialSetup t;
-    t.plant = model.get();
-    t.plan = plan;
-    t.mode = scenario.run.mode;
-    t.replan_every = scenario.run.replan_every;
-    t.disturbance = scenario.run.disturbance;
-    return t;
-  }
+  TrialSetup setup() const { return trial_setup(scenario.run, model.get(), plan); }
 
   ClosedLoopResult reference() const {
     ClosedLoopSettings settings;
