@@ -123,6 +123,18 @@ benchmark::internal::Benchmark* add(const std::string& name, Args&&... args) {
   return with_min(benchmark::RegisterBenchmark(name.c_str(), std::forward<Args>(args)...));
 }
 
+// Calls `visit(backend, which, set, "backend/caseN/set")` for the whole paper grid.
+template <typename Visit>
+void for_each_problem(Visit visit) {
+  for (Backend b : kBackends) {
+    for (int which : kCases) {
+      for (ActuatorSet set : kSets) {
+        visit(b, which, set, std::string(name(b)) + "/" + case_name(which) + "/" + set_name(set));
+      }
+    }
+  }
+}
+
 // This thread's CPU time in seconds. The hand-timed (UseManualTime) benchmarks use it
 // rather than the wall clock, so that other processes on a shared machine do not
 // inflate them; the solver's own phase timers (IlqgResult.timing) are wall time.

@@ -80,33 +80,21 @@ void BM_IterationWarm(benchmark::State& state, Backend b, int which, ActuatorSet
 }
 
 const bool registered = [] {
+  for_each_problem([](Backend b, int which, ActuatorSet set, const std::string& suffix) {
+    auto* bm = add("BM_Solve/" + suffix, BM_Solve, b, which, set)->Unit(benchmark::kMillisecond);
+    if (b == Backend::kMujoco) bm->MinTime(0.5);
+  });
+  for_each_problem([](Backend b, int which, ActuatorSet set, const std::string& suffix) {
+    // Manual time is a fraction of the wall time here (two solves per iteration
+    // are timed to report one iteration), so fix the count instead of a MinTime.
+    add("BM_Iteration/" + suffix, BM_Iteration, b, which, set)
+        ->UseManualTime()
+        ->Unit(benchmark::kMicrosecond)
+        ->Iterations(b == Backend::kMujoco ? 2 : 20);
+  });
   for (Backend b : kBackends) {
-    for (int which : kCases) {
-      for (ActuatorSet set : kSets) {
-        const std::string suffix =
-            std::string(name(b)) + "/" + case_name(which) + "/" + set_name(set);
-        auto* bm = add(("BM_Solve/" + suffix).c_str(), BM_Solve, b, which, set)
-                       ->Unit(benchmark::kMillisecond);
-        if (b == Backend::kMujoco) bm->MinTime(0.5);
-      }
-    }
-  }
-  for (Backend b : kBackends) {
-    for (int which : kCases) {
-      for (ActuatorSet set : kSets) {
-        const std::string suffix =
-            std::string(name(b)) + "/" + case_name(which) + "/" + set_name(set);
-        // Manual time is a fraction of the wall time here (two solves per iteration
-        // are timed to report one iteration), so fix the count instead of a MinTime.
-        add(("BM_Iteration/" + suffix).c_str(), BM_Iteration, b, which, set)
-            ->UseManualTime()
-            ->Unit(benchmark::kMicrosecond)
-            ->Iterations(b == Backend::kMujoco ? 2 : 20);
-      }
-    }
-    const std::string suffix = std::string(name(b)) + "/case1/hybrid";
-    add(("BM_IterationWarm/" + suffix).c_str(), BM_IterationWarm, b, 1,
-                                 ActuatorSet::kHybrid)
+    add(std::string("BM_IterationWarm/") + name(b) + "/case1/hybrid", BM_IterationWarm, b, 1,
+        ActuatorSet::kHybrid)
         ->UseManualTime()
         ->Unit(benchmark::kMicrosecond)
         ->Iterations(b == Backend::kMujoco ? 20 : 2000);

@@ -34,18 +34,11 @@ void BM_Plan(benchmark::State& state, Backend b, int which, ActuatorSet set) {
 }
 
 const bool registered = [] {
-  for (Backend b : kBackends) {
-    for (int which : kCases) {
-      for (ActuatorSet set : kSets) {
-        const std::string suffix =
-            std::string(name(b)) + "/" + case_name(which) + "/" + set_name(set);
-        auto* bm = add(("BM_Plan/" + suffix).c_str(), BM_Plan, b, which, set)
-                       ->Unit(benchmark::kMillisecond);
-        // The MuJoCo plans take seconds each: one run each (deterministic work).
-        if (b == Backend::kMujoco) bm->Iterations(1);
-      }
-    }
-  }
+  for_each_problem([](Backend b, int which, ActuatorSet set, const std::string& suffix) {
+    auto* bm = add("BM_Plan/" + suffix, BM_Plan, b, which, set)->Unit(benchmark::kMillisecond);
+    // The MuJoCo plans take seconds each: one run each (deterministic work).
+    if (b == Backend::kMujoco) bm->Iterations(1);
+  });
   return true;
 }();
 
