@@ -3,12 +3,17 @@
 # Idempotent: when everything is there it only runs dpkg-query and exits.
 set -euo pipefail
 
+# Installed with --no-install-recommends, so every package a program comes from is
+# named here, recommended ones too: xvfb-run needs xauth, which xvfb only recommends.
+# tests/scripts/check_package_list.sh fails when a program the tests or scripts call
+# comes from a package missing here.
 packages=(
   build-essential cmake pkg-config
   libmujoco-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
+  coinor-libipopt-dev
   libmgl-dev libpng-dev
   libglfw3-dev libimgui-dev libstb-dev libosmesa6-dev
-  ffmpeg xvfb
+  ffmpeg xvfb xauth
   libgtest-dev libbenchmark-dev
 )
 

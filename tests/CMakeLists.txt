@@ -20,3 +20,8 @@ add_subdirectory(render)
 add_subdirectory(sim)
 add_subdirectory(planner)
 add_subdirectory(studio)
+
+# scripts/setup.sh names the package of every program the tests and scripts call
+# (a fresh Debian 12 has none of them; recommended packages are not installed).
+add_test(NAME SetupScript.NamesThePackageOfEveryProgramTheTestsCall
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_package_list.sh ${PROJECT_SOURCE_DIR})

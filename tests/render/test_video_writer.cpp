@@ -63,7 +63,7 @@ void write_script(const std::filesystem::path& path, const std::string& body) {
 }
 
 TEST(VideoWriter, WritesH264OfTheRightSizeAndFrameCount) {
-  if (find_on_path("ffprobe").empty()) GTEST_SKIP() << "ffprobe not installed";
+  ASSERT_FALSE(find_on_path("ffprobe").empty()) << "ffprobe is not installed (scripts/setup.sh installs ffmpeg)";
   const auto dir = test::scratch_dir("video");
   const std::string path = (dir / "swing.mp4").string();
   test::Plant p;

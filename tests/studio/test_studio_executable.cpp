@@ -89,7 +89,7 @@ std::string session_script(const TempFolder& tmp, const std::string& name, const
 bool have_xvfb() { return !find_on_path("xvfb-run").empty(); }
 
 TEST(StudioExecutable, AScriptedSessionInAWindowUnderXvfbShowsPanelAndScene) {
-  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb)";
+  ASSERT_TRUE(have_xvfb()) << "xvfb-run is not installed (scripts/setup.sh installs xvfb and xauth)";
   TempFolder tmp;
   const std::string shot = tmp / "window.png", status = tmp / "status.json";
   const std::string script = session_script(
@@ -178,7 +178,7 @@ TEST(StudioExecutable, ABadSettingsFileOrMjcfLeavesTheSessionAndShowsTheError) {
 }
 
 TEST(StudioExecutable, RecordWritesAnMp4OfTheViewPacedBySimulatedTime) {
-  if (find_on_path("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not installed (apt-get install ffmpeg)";
+  ASSERT_FALSE(find_on_path("ffmpeg").empty()) << "ffmpeg is not installed (scripts/setup.sh installs it)";
   TempFolder tmp;
   const std::string video = tmp / "view.mp4";
   const std::string script = session_script(
@@ -191,7 +191,7 @@ TEST(StudioExecutable, RecordWritesAnMp4OfTheViewPacedBySimulatedTime) {
   EXPECT_EQ(status["message"], "wrote " + video + " (16 frames)");
   EXPECT_EQ(status["error"], "");
   ASSERT_TRUE(std::filesystem::is_regular_file(video));
-  if (find_on_path("ffprobe").empty()) return;
+  ASSERT_FALSE(find_on_path("ffprobe").empty()) << "ffprobe is not installed (scripts/setup.sh installs ffmpeg)";
   const std::string out = tmp / "probe.txt";
   const std::string command = "ffprobe -v error -count_frames -show_entries stream=width,height,nb_read_frames -of csv=p=0 " +
                               quoted(video) + " > " + quoted(out);
