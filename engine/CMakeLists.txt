@@ -7,6 +7,7 @@ add_library(has_engine STATIC
   ilqg.cpp
   mujoco_dynamics.cpp
   planner_thread.cpp
+  thread_pool.cpp
   problem.cpp
   quadratic_cost.cpp
   trajectory.cpp)

@@ -1,12 +1,14 @@
 #include "engine/best_optimum.h"
 
 #include <chrono>
-#include <future>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 
 namespace has {
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 struct Start {
   std::string label;
@@ -14,29 +16,36 @@ struct Start {
   bool continuation = true;
 };
 
+struct Solved {
+  IlqgResult result;
+  int iterations = 0;
+};
+
 // One start: continuation through the smooth widths, then the requested law.
-IlqgResult solve_with_continuation(const DynamicsModel& prototype,
-                                   const OptimalControlProblem& problem, SlackLaw law,
-                                   double width, const EscapeOptions& options,
-                                   const Start& start, int* iterations) {
+Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalControlProblem& problem,
+                               SlackLaw law, double width, const EscapeOptions& options,
+                               const IlqgOptions& ilqg, const Start& start) {
   std::unique_ptr<DynamicsModel> dynamics = prototype.clone();
   std::vector<Control> controls = start.controls;
-  *iterations = 0;
-  IlqgOptions stage_options = options.ilqg;
+  Solved solved;
+  IlqgOptions stage_options = ilqg;
   stage_options.cost_tolerance = options.stage_cost_tolerance;
   stage_options.max_iterations = options.stage_max_iterations;
   for (double w : start.continuation ? options.continuation_widths : std::vector<double>{}) {
     if (law == SlackLaw::kSmooth && w <= width) break;
     dynamics->set_slack(SlackLaw::kSmooth, w);
-    const IlqgResult stage = solve_ilqg(*dynamics, problem, controls, stage_options);
-    *iterations += stage.iterations;
-    if (stage.termination == IlqgTermination::kCancelled) return stage;
-    controls = stage.plan.controls;
+    IlqgResult stage = solve_ilqg(*dynamics, problem, controls, stage_options);
+    solved.iterations += stage.iterations;
+    if (stage.termination == IlqgTermination::kCancelled) {
+      solved.result = std::move(stage);
+      return solved;
+    }
+    controls = std::move(stage.plan.controls);
   }
   dynamics->set_slack(law, width);
-  IlqgResult final_stage = solve_ilqg(*dynamics, problem, controls, options.ilqg);
-  *iterations += final_stage.iterations;
-  return final_stage;
+  solved.result = solve_ilqg(*dynamics, problem, controls, ilqg);
+  solved.iterations += solved.result.iterations;
+  return solved;
 }
 
 std::string co_contraction_label(double level) {
@@ -55,102 +64,166 @@ std::vector<Start> basic_starts(const OptimalControlProblem& problem, const Esca
   return starts;
 }
 
-struct Outcome {
-  PlanResult result;
-  void consider(const std::string& label, IlqgResult&& r, int iterations) {
-    result.starts.push_back({label, r.cost, iterations, r.termination});
-    const bool first = result.starts.size() == 1;
-    if (first || r.cost < result.best.cost) {
-      result.best = std::move(r);
-      result.best_start = label;
+std::vector<ActuatorSet> other_sets(ActuatorSet set) {
+  std::vector<ActuatorSet> others;
+  for (ActuatorSet s : {ActuatorSet::kHybrid, ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
+    if (s != set) others.push_back(s);
+  }
+  return others;
+}
+
+// The requested set's finished starts, the best so far, and the anytime publication,
+// guarded for the solving threads.
+class Outcome {
+ public:
+  Outcome(const PlanHooks& hooks, Clock::time_point start) : hooks_(hooks), start_(start) {}
+
+  // Slot `index` (the listed order) finished with `solved`.
+  void finish(std::size_t index, const std::string& label, Solved&& solved) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    IlqgResult& r = solved.result;
+    result_.cancelled |= r.termination == IlqgTermination::kCancelled;
+    result_.budget_exhausted |= r.termination == IlqgTermination::kTimeBudget;
+    if (r.termination == IlqgTermination::kCancelled) return;
+    result_.starts.push_back({label, r.cost, solved.iterations, r.termination});
+    const bool better = !have_best_ || r.cost < result_.best.cost ||
+                        (r.cost == result_.best.cost && index < best_index_);
+    if (!better) return;
+    have_best_ = true;
+    best_index_ = index;
+    result_.best = std::move(r);
+    result_.best_start = label;
+    if (hooks_.on_improvement) {
+      result_.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
+      hooks_.on_improvement(result_);
     }
+  }
+
+  PlanResult take() {
+    result_.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
+    return std::move(result_);
+  }
+
+ private:
+  const PlanHooks& hooks_;
+  const Clock::time_point start_;
+  std::mutex mutex_;
+  PlanResult result_;
+  bool have_best_ = false;
+  std::size_t best_index_ = 0;
+};
+
+// The best finished start of one sibling set (phase one of a plan with cross starts).
+struct SiblingBest {
+  std::mutex mutex;
+  bool have = false;
+  double cost = 0.0;
+  std::size_t index = 0;
+  std::vector<Control> controls;
+
+  void consider(std::size_t k, const IlqgResult& r) {
+    if (r.termination == IlqgTermination::kCancelled) return;
+    std::lock_guard<std::mutex> lock(mutex);
+    if (have && (r.cost > cost || (r.cost == cost && k > index))) return;
+    have = true;
+    cost = r.cost;
+    index = k;
+    controls = r.plan.controls;
   }
 };
 
-// The starts are independent (each solves on its own clone of the dynamics), so they
-// run concurrently; they are considered in their listed order, which keeps the result
-// the same as a serial run.
-void run_starts(const DynamicsModel& dynamics, const OptimalControlProblem& problem, SlackLaw law,
-                double width, const EscapeOptions& options, const std::vector<Start>& starts,
-                Outcome* outcome) {
-  struct Solved {
-    IlqgResult result;
-    int iterations = 0;
-  };
-  std::vector<std::future<Solved>> running;
-  for (const Start& start : starts) {
-    running.push_back(std::async(std::launch::async, [&, start] {
-      Solved s;
-      s.result = solve_with_continuation(dynamics, problem, law, width, options, start, &s.iterations);
-      return s;
-    }));
+IlqgOptions with_hooks(const EscapeOptions& options, const PlanHooks& hooks,
+                       Clock::time_point start, const std::string& label) {
+  IlqgOptions ilqg = options.ilqg;
+  if (options.budget_ms > 0.0) {
+    ilqg.deadline = std::min(ilqg.deadline, start + std::chrono::duration_cast<Clock::duration>(
+                                                        std::chrono::duration<double, std::milli>(options.budget_ms)));
   }
-  for (size_t k = 0; k < starts.size(); ++k) {
-    Solved s = running[k].get();
-    if (s.result.termination == IlqgTermination::kCancelled) outcome->result.cancelled = true;
-    outcome->consider(starts[k].label, std::move(s.result), s.iterations);
+  if (hooks.on_progress) {
+    ilqg.on_iteration = [&hooks, label](int iteration, double cost) { hooks.on_progress(label, iteration, cost); };
   }
+  return ilqg;
 }
 
-// The other actuator sets' best plans (without their own cross warm starts), solved
-// concurrently, each projected onto this problem's mask.
-std::vector<Start> cross_starts(const DynamicsModel& dynamics, const OptimalControlProblem& problem,
-                                SlackLaw law, double width, const EscapeOptions& options,
-                                bool* cancelled) {
-  std::vector<ActuatorSet> others;
-  for (ActuatorSet set : {ActuatorSet::kHybrid, ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
-    if (set != problem.actuators) others.push_back(set);
-  }
-  std::vector<std::future<PlanResult>> siblings;
-  for (ActuatorSet other : others) {
-    siblings.push_back(std::async(std::launch::async, [&, other] {
-      OptimalControlProblem sibling = problem;
-      sibling.actuators = other;
-      EscapeOptions basic = options;
-      basic.cross_warm_starts = false;
-      return plan_best(dynamics, sibling, law, width, basic);
-    }));
-  }
-  std::vector<Start> starts;
-  for (size_t k = 0; k < others.size(); ++k) {
-    const PlanResult sibling = siblings[k].get();
-    *cancelled = *cancelled || sibling.cancelled;
-    std::vector<Control> projected;
-    for (const Control& u : sibling.best.plan.controls) projected.push_back(apply_mask(problem.actuators, u));
-    starts.push_back({"from " + std::string(to_string(others[k])), std::move(projected), false});
-  }
-  return starts;
+PlanResult single_start(const DynamicsModel& dynamics, const OptimalControlProblem& problem,
+                        SlackLaw law, double width, const EscapeOptions& options,
+                        const PlanHooks& hooks, Clock::time_point start) {
+  Outcome outcome(hooks, start);
+  std::unique_ptr<DynamicsModel> copy = dynamics.clone();
+  copy->set_slack(law, width);
+  Solved solved;
+  solved.result = solve_ilqg(*copy, problem, std::vector<Control>(problem.horizon, Control::Zero()),
+                             with_hooks(options, hooks, start, "zero"));
+  solved.iterations = solved.result.iterations;
+  outcome.finish(0, "zero", std::move(solved));
+  return outcome.take();
 }
 
 }  // namespace
 
+// Phase one runs every basic start of the requested set and, for the cross warm
+// starts, of the two other sets, all at once on the pool. Phase two starts the
+// requested set from each other set's best plan, projected onto its mask.
 PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem& problem,
-                     SlackLaw law, double width, const EscapeOptions& options) {
-  const auto start_time = std::chrono::steady_clock::now();
-  Outcome outcome;
-  if (!options.enabled) {
-    std::unique_ptr<DynamicsModel> copy = dynamics.clone();
-    copy->set_slack(law, width);
-    IlqgResult r = solve_ilqg(*copy, problem, std::vector<Control>(problem.horizon, Control::Zero()),
-                              options.ilqg);
-    const int iterations = r.iterations;
-    outcome.result.cancelled = r.termination == IlqgTermination::kCancelled;
-    outcome.consider("zero", std::move(r), iterations);
-  } else {
-    std::vector<Start> starts = basic_starts(problem, options);
-    if (options.cross_warm_starts) {
-      bool cancelled = false;
-      for (Start& s : cross_starts(dynamics, problem, law, width, options, &cancelled)) starts.push_back(std::move(s));
-      if (cancelled) {
-        outcome.result.cancelled = true;
-        return std::move(outcome.result);
+                     SlackLaw law, double width, const EscapeOptions& options,
+                     const PlanHooks& hooks) {
+  const Clock::time_point start = Clock::now();
+  if (!options.enabled) return single_start(dynamics, problem, law, width, options, hooks, start);
+  ThreadPool& pool = hooks.pool ? *hooks.pool : ThreadPool::shared();
+  Outcome outcome(hooks, start);
+  const std::vector<Start> own = basic_starts(problem, options);
+  const std::vector<ActuatorSet> others =
+      options.cross_warm_starts ? other_sets(problem.actuators) : std::vector<ActuatorSet>{};
+  std::vector<OptimalControlProblem> sibling_problems;
+  std::vector<std::vector<Start>> sibling_starts;
+  for (ActuatorSet other : others) {
+    sibling_problems.push_back(problem);
+    sibling_problems.back().actuators = other;
+    sibling_starts.push_back(basic_starts(sibling_problems.back(), options));
+  }
+  std::vector<SiblingBest> sibling_best(others.size());
+  {
+    TaskGroup phase_one(pool);
+    for (std::size_t k = 0; k < own.size(); ++k) {
+      phase_one.run([&, k] {
+        const IlqgOptions ilqg = with_hooks(options, hooks, start, own[k].label);
+        outcome.finish(k, own[k].label,
+                       solve_with_continuation(dynamics, problem, law, width, options, ilqg, own[k]));
+      });
+    }
+    for (std::size_t s = 0; s < others.size(); ++s) {
+      for (std::size_t k = 0; k < sibling_starts[s].size(); ++k) {
+        phase_one.run([&, s, k] {
+          const Start& st = sibling_starts[s][k];
+          const IlqgOptions ilqg = with_hooks(options, hooks, start, std::string(to_string(others[s])) + " " + st.label);
+          sibling_best[s].consider(k, solve_with_continuation(dynamics, sibling_problems[s], law, width,
+                                                              options, ilqg, st).result);
+        });
       }
     }
-    run_starts(dynamics, problem, law, width, options, starts, &outcome);
+    phase_one.wait();
   }
-  outcome.result.total_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_time).count();
-  return std::move(outcome.result);
+  TaskGroup phase_two(pool);
+  for (std::size_t s = 0; s < others.size(); ++s) {
+    if (!sibling_best[s].have) continue;  // cancelled
+    phase_two.run([&, s] {
+      Start warm{"from " + std::string(to_string(others[s])), {}, false};
+      for (const Control& u : sibling_best[s].controls) warm.controls.push_back(apply_mask(problem.actuators, u));
+      const IlqgOptions ilqg = with_hooks(options, hooks, start, warm.label);
+      outcome.finish(own.size() + s, warm.label,
+                     solve_with_continuation(dynamics, problem, law, width, options, ilqg, warm));
+    });
+  }
+  phase_two.wait();
+  PlanResult result = outcome.take();
+  // Starts are reported in their listed order, whatever order they finished in.
+  std::vector<StartReport> ordered;
+  for (const Start& s : own) for (const StartReport& r : result.starts) if (r.label == s.label) ordered.push_back(r);
+  for (ActuatorSet other : others) {
+    for (const StartReport& r : result.starts) if (r.label == "from " + std::string(to_string(other))) ordered.push_back(r);
+  }
+  result.starts = std::move(ordered);
+  return result;
 }
 
 }  // namespace has

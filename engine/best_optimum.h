@@ -4,31 +4,40 @@
 // keeps the cheapest result under the requested slack law:
 //  - each start is first solved with a smoothed slack flag, the width shrinking
 //    towards the requested law (continuation), the flag's gradient reaching across
-//    the slack region while it is wide;
+//    the slack region while it is wide; the hard flag's force jumps by tens of newtons
+//    where a string comes taut, so the chain goes down to widths far below 0.01;
 //  - starts: zero controls, co-contraction of both valves (both strings taut), and the
 //    solutions of the other actuator sets projected onto this one's mask (warm starts
 //    that make the hybrid never worse than either single set). A warm start is
 //    already a plan under the requested law, so it skips the continuation.
+// Every start of every set is one task on a shared ThreadPool. The plan is anytime:
+// each time the best plan so far improves, PlanHooks::on_improvement sees it.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "engine/dynamics_model.h"
 #include "engine/ilqg.h"
 #include "engine/problem.h"
+#include "engine/thread_pool.h"
 
 namespace has {
 
 struct EscapeOptions {
   bool enabled = true;                             // false: one ILQG solve from zero controls
-  std::vector<double> continuation_widths = {0.05, 0.01};  // smooth-flag widths, widest first
+  // Smooth-flag widths, widest first; stages at or below a smooth law's own width are skipped.
+  std::vector<double> continuation_widths = {0.05, 0.02, 0.01, 0.005, 0.002, 0.001, 0.0005};
   std::vector<double> co_contraction_levels = {0.3};       // constant vv1 = vv2 starts
   bool cross_warm_starts = true;                   // start from the other actuator sets' plans
   // The smooth stages only have to find the basin: a loose tolerance and a cap.
   double stage_cost_tolerance = 1e-5;
   int stage_max_iterations = 60;
   IlqgOptions ilqg;                                // the final stage, under the requested law
+  // Wall-clock budget of the whole plan in ms (0: none). When it ends the search, the
+  // best plan found so far is returned with PlanResult::budget_exhausted set.
+  double budget_ms = 0.0;
 };
 
 struct StartReport {
@@ -41,13 +50,25 @@ struct StartReport {
 struct PlanResult {
   IlqgResult best;               // its cost_history and iterations cover the winning start only
   std::string best_start;
-  std::vector<StartReport> starts;
+  std::vector<StartReport> starts;  // the requested set's starts that have finished
   double total_ms = 0.0;         // every start included
   bool cancelled = false;        // a start was cancelled (options.ilqg.cancel): incomplete
+  bool budget_exhausted = false; // the time budget stopped a start: the best found in time
+};
+
+struct PlanHooks {
+  ThreadPool* pool = nullptr;  // null: ThreadPool::shared()
+  // Called, one call at a time, from the solving threads each time a finished start of
+  // the requested set beats the best so far (the first one included); `so_far` lists
+  // the starts finished until then.
+  std::function<void(const PlanResult& so_far)> on_improvement;
+  // Called from the solving threads after each accepted ILQG iteration of any start.
+  std::function<void(const std::string& start, int iteration, double cost)> on_progress;
 };
 
 // `dynamics` carries the requested slack law (law, width); copies are made per start.
 PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem& problem,
-                     SlackLaw law, double width, const EscapeOptions& options = {});
+                     SlackLaw law, double width, const EscapeOptions& options = {},
+                     const PlanHooks& hooks = {});
 
 }  // namespace has

@@ -31,6 +31,30 @@ ControlMask free_set(const Control& x, const Control& grad, const Control& lower
   return free;
 }
 
+Control zero_fixed(Control v, const ControlMask& free) {
+  for (int k = 0; k < kControlDim; ++k) if (!free[k]) v[k] = 0.0;
+  return v;
+}
+
+// The Newton point with only the pinned controls (lower == upper) fixed. When it lies
+// in the box it is the solution, and its factor is the one the gains need: the common
+// case in the backward pass, done with one Cholesky factorisation.
+bool interior_newton_point(const ControlHessian& H, const Control& g, const Control& lower,
+                           const Control& upper, BoxQpResult* result) {
+  ControlMask movable{};
+  for (int k = 0; k < kControlDim; ++k) movable[k] = lower[k] < upper[k];
+  result->factor.compute(restrict_to_free(H, movable));
+  if (result->factor.info() != Eigen::Success) return false;
+  Control pinned = Control::Zero();
+  for (int k = 0; k < kControlDim; ++k) if (!movable[k]) pinned[k] = lower[k];
+  const Control x = pinned + result->factor.solve(zero_fixed(-(g + H * pinned), movable));
+  if ((x.array() < lower.array()).any() || (x.array() > upper.array()).any()) return false;
+  result->x = x;
+  result->free = movable;
+  result->factor_free = movable;
+  return true;
+}
+
 }  // namespace
 
 ControlHessian restrict_to_free(const ControlHessian& H, const ControlMask& free) {
@@ -47,21 +71,22 @@ ControlHessian restrict_to_free(const ControlHessian& H, const ControlMask& free
 BoxQpResult solve_box_qp(const ControlHessian& H, const Control& g, const Control& lower,
                          const Control& upper, const Control& warm) {
   BoxQpResult result;
+  if (interior_newton_point(H, g, lower, upper, &result)) return result;
   Control x = project(warm, lower, upper);
   for (result.iterations = 0; result.iterations < kMaxIterations; ++result.iterations) {
     const Control grad = g + H * x;
     result.free = free_set(x, grad, lower, upper);
-    Control free_grad = grad;
-    for (int k = 0; k < kControlDim; ++k) if (!result.free[k]) free_grad[k] = 0.0;
+    const Control free_grad = zero_fixed(grad, result.free);
     if (free_grad.norm() < kGradientTolerance) break;
 
-    const Eigen::LLT<ControlHessian> llt(restrict_to_free(H, result.free));
-    if (llt.info() != Eigen::Success) {
+    result.factor.compute(restrict_to_free(H, result.free));
+    result.factor_free = result.free;
+    if (result.factor.info() != Eigen::Success) {
       result.status = BoxQpStatus::kNotPositiveDefinite;
       break;
     }
     // Newton step on the free controls, the fixed ones held where they are.
-    const Control direction = -llt.solve(free_grad);
+    const Control direction = -result.factor.solve(free_grad);
     const double slope = direction.dot(grad);
     if (slope >= 0.0) break;
     const double value = objective(H, g, x);
@@ -80,6 +105,12 @@ BoxQpResult solve_box_qp(const ControlHessian& H, const Control& g, const Contro
   }
   if (result.iterations == kMaxIterations) result.status = BoxQpStatus::kMaxIterations;
   result.x = x;
+  // The factor must be the final free block's (the loop can stop before factoring it).
+  if (result.status != BoxQpStatus::kNotPositiveDefinite && result.factor_free != result.free) {
+    result.factor.compute(restrict_to_free(H, result.free));
+    result.factor_free = result.free;
+    if (result.factor.info() != Eigen::Success) result.status = BoxQpStatus::kNotPositiveDefinite;
+  }
   return result;
 }
 

@@ -26,10 +26,16 @@ struct BoxQpResult {
   Control x = Control::Zero();
   ControlMask free{};  // free[k]: x[k] is not held at a bound by the gradient
   BoxQpStatus status = BoxQpStatus::kConverged;
-  int iterations = 0;
+  int iterations = 0;  // projected-Newton iterations; 0 when the Newton point is inside
+  // Cholesky factor of restrict_to_free(H, free), unless status is kNotPositiveDefinite:
+  // the backward pass forms the feedback gains with it instead of factorising again.
+  Eigen::LLT<ControlHessian> factor;
+  ControlMask factor_free{};  // the free set `factor` belongs to (== free when valid)
 };
 
-// `warm` is the starting guess (projected into the box first).
+// `warm` is the starting guess (projected into the box first). When the Newton point
+// of the controls that are not pinned (lower == upper) lies inside the box it is
+// returned at once, with one factorisation; otherwise projected Newton from `warm`.
 BoxQpResult solve_box_qp(const ControlHessian& H, const Control& g, const Control& lower,
                          const Control& upper, const Control& warm);
 

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
+#include <functional>
 #include <string_view>
 #include <vector>
 
@@ -28,6 +30,11 @@ struct IlqgOptions {
   double armijo = 1e-4;              // accept a step that gains this fraction of the predicted decrease
   int line_search_steps = 12;        // alpha = 1, 1/2, ..., 2^-11
   const std::atomic<bool>* cancel = nullptr;  // a set flag stops the solve at the next iteration
+  // The solve stops at the first iteration past this instant (a plan's time budget).
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  // Called after every accepted iteration with (iterations so far, cost): progress for
+  // a terminal or a panel. Runs on the solving thread; keep it short.
+  std::function<void(int, double)> on_iteration;
 };
 
 enum class IlqgTermination {
@@ -37,6 +44,7 @@ enum class IlqgTermination {
   kMaxIterations,
   kCancelled,
   kNonFiniteStart,        // the initial rollout diverged
+  kTimeBudget,            // options.deadline passed: the best iterate so far is returned
 };
 std::string_view to_string(IlqgTermination reason);
 bool is_converged(IlqgTermination reason);
@@ -64,6 +72,18 @@ struct IlqgResult {
 // Solves from the given initial control sequence (horizon entries; projected into the
 // problem's effective box first). The dynamics model is used, not copied.
 IlqgResult solve_ilqg(DynamicsModel& dynamics, const OptimalControlProblem& problem,
+                      const std::vector<Control>& initial_controls, const IlqgOptions& options = {});
+
+// Feasibility-driven DDP (Mastalli et al. 2020, Crocoddyl's FDDP) with the same box
+// and regularisation: starts from a state-trajectory guess (N + 1 states; the first is
+// replaced by x0) that need not be a rollout of the controls. The linearisation then
+// happens along the guess, e.g. with the strings taut where a rollout would leave them
+// slack. Gaps close by the fraction alpha of each accepted step, all of them at the
+// first full step; from then on it is solve_ilqg. The result is always a rollout of its
+// controls (a solve that stops with gaps left is rolled out before it returns), and its
+// cost_history starts with the costs of infeasible iterates, measured on their states.
+IlqgResult solve_fddp(DynamicsModel& dynamics, const OptimalControlProblem& problem,
+                      const std::vector<State>& initial_states,
                       const std::vector<Control>& initial_controls, const IlqgOptions& options = {});
 
 // Rolls a control sequence out from x0 (no feedback); returns N + 1 states.

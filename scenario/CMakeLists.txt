@@ -1,6 +1,7 @@
 # The scenario file: the task description `hybrid-studio plan` reads and the studio
 # saves as its settings. nlohmann/json stays an implementation detail of the .cpp.
 add_library(has_scenario STATIC
+  random_scenario.cpp
   run_settings.cpp
   scenario.cpp
   scenario_json.cpp)

@@ -1,2 +1,2 @@
-has_add_test(test_scenario test_scenario.cpp test_run_settings.cpp)
+has_add_test(test_scenario test_scenario.cpp test_run_settings.cpp test_random_scenario.cpp)
 target_link_libraries(test_scenario PRIVATE has_scenario)
