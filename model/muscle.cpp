@@ -35,4 +35,28 @@ MuscleForce muscle_force(const PlantParameters& p, double pressure, double lengt
           -curve.force * flag.dh_dmargin, flag.h};
 }
 
+double slack_flag_curvature(SlackLaw law, double width, double margin) {
+  if (law == SlackLaw::kHard) return 0.0;
+  const double h = slack_flag(law, width, margin).h;
+  return h * (1.0 - h) * (1.0 - 2.0 * h) / (width * width);
+}
+
+double muscle_curve_curvature(const PlantParameters& p, double pressure) {
+  // d/dP [alpha (1 - kP)(1 - 3kP) + beta] = alpha (-k (1 - 3kP) - 3k (1 - kP))
+  return p.alpha * p.keps * (6.0 * p.keps * pressure - 4.0);
+}
+
+MuscleForceCurvature muscle_force_curvature(const PlantParameters& p, double pressure,
+                                            double length) {
+  const MuscleCurve curve = muscle_curve(p, pressure);
+  const double margin = string_margin(p, pressure, length);
+  const SlackFlag flag = slack_flag(p.slack, p.slack_width, margin);
+  const double d2h = slack_flag_curvature(p.slack, p.slack_width, margin);
+  const double a = p.L0 * p.keps;  // dmargin/dP; dmargin/dlength = -1
+  const double c2 = muscle_curve_curvature(p, pressure);
+  return {flag.h * c2 + 2.0 * curve.dforce_dP * flag.dh_dmargin * a + curve.force * d2h * a * a,
+          -curve.dforce_dP * flag.dh_dmargin - curve.force * d2h * a,
+          curve.force * d2h};
+}
+
 }  // namespace has

@@ -35,4 +35,20 @@ struct MuscleForce {
 };
 MuscleForce muscle_force(const PlantParameters& p, double pressure, double length);
 
+// Second derivatives, for the exact Hessians of model/step_second_derivatives.h.
+// d2h/dmargin2: 0 for the hard flag (off its kink), h (1 - h)(1 - 2h) / width^2 for the
+// logistic.
+double slack_flag_curvature(SlackLaw law, double width, double margin);
+// d2/dP2 of the curve: alpha keps (6 keps P - 4).
+double muscle_curve_curvature(const PlantParameters& p, double pressure);
+
+// The second partials of F = h(margin(P, length)) * curve(P).
+struct MuscleForceCurvature {
+  double d2force_dP2;
+  double d2force_dP_dlength;
+  double d2force_dlength2;
+};
+MuscleForceCurvature muscle_force_curvature(const PlantParameters& p, double pressure,
+                                            double length);
+
 }  // namespace has
