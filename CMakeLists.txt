@@ -5,6 +5,7 @@ project(HybridActuatorStudio VERSION 0.1.0 LANGUAGES C CXX)
 # its ILQG planner, and the tools around it. One library target per folder:
 #   model/  the plant (MJCF actuator callbacks, analytic reference model)
 #   engine/ the optimal-control engine (ILQG, cost, dynamics back-ends)
+#   certify/ an independent certificate of optimality (direct transcription, IPOPT)
 #   sim/    running plans on the MuJoCo plant (open loop, feedback, MPC), disturbances
 #   scenario/ the scenario file (the task: start, target, weights, horizon, options)
 #   plot/   PNG figures of trajectories (Fig. 3, Fig. 4 style)
@@ -45,6 +46,7 @@ set(HAS_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(model)
 add_subdirectory(engine)
+add_subdirectory(certify)
 add_subdirectory(sim)
 add_subdirectory(scenario)
 add_subdirectory(plot)

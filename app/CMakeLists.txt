@@ -1,6 +1,8 @@
 # The command line on top of the libraries. has_app holds what the commands (and the
 # studio, later) share; hybrid-studio is the executable.
 add_library(has_app STATIC
+  certify_command.cpp
+  certify_problem.cpp
   output_files.cpp
   plan_files.cpp
   planning.cpp
@@ -9,7 +11,7 @@ add_library(has_app STATIC
   reproduce_figures.cpp
   trajectory_csv.cpp)
 target_include_directories(has_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(has_app PUBLIC has_engine has_sim has_scenario has_plot has_render PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(has_app PUBLIC has_engine has_certify has_sim has_scenario has_plot has_render PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(has_app PRIVATE ${HAS_WARNINGS})
 
 # The interactive studio (app/studio/): `hybrid-studio studio`.

@@ -1,5 +1,6 @@
 // hybrid-studio: the command line of Hybrid Actuator Studio.
 //   hybrid-studio plan SCENARIO.json --out DIR   one problem: DIR/summary.json, DIR/trajectory.csv
+//   hybrid-studio certify SCENARIO.json --out DIR   the plan checked by IPOPT (app/certify_command.h)
 //   hybrid-studio reproduce --out DIR            the paper's six runs, Table III, Fig. 3, Fig. 4
 //   hybrid-studio record SCENARIO.json --out FILE.mp4      a video of the plan run on the plant
 //   hybrid-studio screenshot SCENARIO.json --out FILE.png  a still of the scene
@@ -10,6 +11,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/certify_command.h"
 #include "app/output_files.h"
 #include "app/plan_files.h"
 #include "app/planning.h"
@@ -50,6 +52,14 @@ int main(int argc, char** argv) {
   plan->add_option("--out", plan_out, "Output folder")->required();
   plan->add_flag("--single-start", single_start,
                  "One ILQG solve from zero controls, without the escape from poor optima");
+
+  std::string certify_scenario, certify_out;
+  bool certify_single_start = false;
+  CLI::App* certify = app.add_subcommand("certify", "Check a scenario's plan against IPOPT from several starts");
+  certify->add_option("scenario", certify_scenario, "Scenario JSON file")->required();
+  certify->add_option("--out", certify_out, "Output folder")->required();
+  certify->add_flag("--single-start", certify_single_start,
+                    "Certify the single-start plan (one ILQG solve from zero controls)");
 
   std::string reproduce_out;
   CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce the paper's experiments");
@@ -93,6 +103,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (*plan) return plan_command(scenario_path, plan_out, single_start);
+    if (*certify) {
+      has::certify_scenario_file(certify_scenario, certify_out, certify_single_start, std::cout);
+      return 0;
+    }
     if (*record) {
       has::record_video(has::load_scenario(record_scenario), record_out, std::cerr);
       std::printf("wrote %s\n", record_out.c_str());

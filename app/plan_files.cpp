@@ -60,16 +60,24 @@ std::string plan_summary_json(const PlanOutcome& outcome) {
   return summary.dump(2) + "\n";
 }
 
-std::string plan_trajectory_csv(const PlanOutcome& outcome) {
-  const Trajectory& plan = outcome.result.best.plan;
+std::string planned_trajectory_csv(const std::vector<State>& states,
+                                   const std::vector<Control>& controls, double dt,
+                                   const PlantParameters& parameters) {
   std::vector<TrajectoryRow> rows;
-  for (int k = 0; k <= plan.horizon(); ++k) {
-    TrajectoryRow row{k * outcome.scenario.dt, plan.states[k], std::nullopt,
-                      joint_torques(outcome.parameters, plan.states[k]), std::nullopt};
-    if (k < plan.horizon()) row.u = plan.controls[k];
+  const int horizon = static_cast<int>(controls.size());
+  for (int k = 0; k <= horizon; ++k) {
+    TrajectoryRow row{k * dt, states[k], std::nullopt, joint_torques(parameters, states[k]),
+                      std::nullopt};
+    if (k < horizon) row.u = controls[k];
     rows.push_back(row);
   }
   return trajectory_csv(rows, false);
+}
+
+std::string plan_trajectory_csv(const PlanOutcome& outcome) {
+  const Trajectory& plan = outcome.result.best.plan;
+  return planned_trajectory_csv(plan.states, plan.controls, outcome.scenario.dt,
+                                outcome.parameters);
 }
 
 void write_plan_files(const PlanOutcome& outcome, const std::string& folder) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "app/planning.h"
 
@@ -19,6 +20,13 @@ namespace has {
 // stage (the one under the requested slack law), whose costs are comparable.
 std::string plan_summary_json(const PlanOutcome& outcome);
 std::string plan_trajectory_csv(const PlanOutcome& outcome);
+
+// The trajectory.csv of any planned trajectory (N + 1 states, N controls, step dt),
+// torques and flags evaluated under `parameters`: what plan_trajectory_csv writes,
+// shared with `certify`.
+std::string planned_trajectory_csv(const std::vector<State>& states,
+                                   const std::vector<Control>& controls, double dt,
+                                   const PlantParameters& parameters);
 
 // Writes both into `folder` (created if missing). Throws OutputError.
 void write_plan_files(const PlanOutcome& outcome, const std::string& folder);

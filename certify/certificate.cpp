@@ -1,0 +1,194 @@
+#include "certify/certificate.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "certify/reduced_gradient.h"
+
+namespace has {
+namespace {
+
+struct Stage {
+  PlantParameters plant;
+  const SolveSettings* settings;
+  std::string law;  // "smooth 0.05", ..., "hard"
+};
+
+std::string law_name(const PlantParameters& plant) {
+  if (plant.slack == SlackLaw::kHard) return "hard";
+  char text[40];
+  std::snprintf(text, sizeof text, "smooth %g", plant.slack_width);
+  return text;
+}
+
+// The continuation: the smooth widths above the requested one, then the request.
+std::vector<Stage> continuation(const TranscriptionProblem& problem, const CertifyOptions& options) {
+  std::vector<Stage> stages;
+  const bool smooth = problem.plant.slack == SlackLaw::kSmooth;
+  for (double width : options.continuation_widths) {
+    if (smooth && width <= problem.plant.slack_width) continue;
+    PlantParameters plant = problem.plant;
+    plant.slack = SlackLaw::kSmooth;
+    plant.slack_width = width;
+    stages.push_back({plant, &options.stage, law_name(plant)});
+  }
+  stages.push_back({problem.plant, &options.final_stage, law_name(problem.plant)});
+  return stages;
+}
+
+double max_defect(const TranscriptionProblem& problem, const TranscriptionGuess& point) {
+  double worst = 0.0;
+  for (int k = 0; k < problem.horizon; ++k) {
+    const State next = discrete_step(problem.plant, problem.scheme, problem.dt, point.states[k],
+                                     point.controls[k]);
+    worst = std::max(worst, (point.states[k + 1] - next).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+double honest_cost(const TranscriptionProblem& problem, const std::vector<Control>& controls) {
+  return transcription_cost(problem, roll_out(problem, problem.plant, controls), controls);
+}
+
+struct StartRun {
+  CertifyStart report;
+  std::vector<Control> first_controls;  // after the first stage
+  StageSolution kept;                   // the cheapest stage output (re-rolled cost)
+};
+
+// Two first-stage points this close (controls live in [-1, 1]; the stages stop at
+// tol 1e-8) continue, by the same local warm-started stages, to the same optimum:
+// the later start stops there.
+constexpr double kSameControls = 1e-5;
+
+bool same_controls(const std::vector<Control>& a, const std::vector<Control>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if ((a[k] - b[k]).cwiseAbs().maxCoeff() > kSameControls) return false;
+  }
+  return true;
+}
+
+// Keeps `solution` when its controls, re-rolled under the requested law, cost less
+// than what the start kept so far.
+void keep_if_cheaper(const TranscriptionProblem& problem, StageSolution solution,
+                     const std::string& law, StartRun* run) {
+  const double cost = honest_cost(problem, solution.point.controls);
+  if (!std::isfinite(cost) || (!run->report.kept_stage.empty() && cost >= run->report.cost)) return;
+  run->report.cost = cost;
+  run->report.kept_stage = law;
+  run->report.ipopt_objective = solution.objective;
+  run->report.status = solution.status;
+  run->kept = std::move(solution);
+}
+
+// The continuation from one start. When its first stage lands where an earlier
+// start's did, the rest is that start's (status "same as LABEL"). `seed`, when
+// given, is an IPOPT optimum of another problem that is feasible here: a candidate
+// before any stage runs.
+StartRun run_start(const TranscriptionProblem& problem, const std::vector<Stage>& stages,
+                   const LabelledStart& start, const std::vector<StartRun>& earlier,
+                   const StageSolution* seed) {
+  StartRun run;
+  run.report.label = start.label;
+  if (seed) keep_if_cheaper(problem, *seed, "sub-problem", &run);
+  TranscriptionGuess point = start.guess;
+  Multipliers multipliers;  // empty: the first stage of a warm start has none
+  for (std::size_t s = 0; s < stages.size(); ++s) {
+    const bool warm = s > 0 || start.warm;
+    StageSolution solution = solve_transcription(problem, stages[s].plant, point,
+                                                 *stages[s].settings, warm ? &multipliers : nullptr);
+    multipliers = solution.multipliers;
+    run.report.iterations += solution.iterations;
+    run.report.ms += solution.ms;
+    point = solution.point;
+    if (s == 0 && stages.size() > 1) {
+      run.first_controls = solution.point.controls;
+      for (const StartRun& other : earlier) {
+        if (!same_controls(other.first_controls, run.first_controls)) continue;
+        const int iterations = run.report.iterations;
+        const double ms = run.report.ms;
+        run.report = other.report;
+        run.report.label = start.label;
+        run.report.iterations = iterations;
+        run.report.ms = ms;
+        run.report.status = "same as " + other.report.label;
+        run.kept = other.kept;
+        return run;
+      }
+    }
+    keep_if_cheaper(problem, std::move(solution), stages[s].law, &run);
+  }
+  return run;
+}
+
+}  // namespace
+
+CertifyResult certify(const TranscriptionProblem& problem,
+                      const std::vector<Control>* ilqg_controls, const CertifyOptions& options) {
+  if (const std::string problem_error = check_transcription_problem(problem); !problem_error.empty()) {
+    throw std::invalid_argument("certify: " + problem_error);
+  }
+  const auto begin = std::chrono::steady_clock::now();
+  const std::vector<Stage> stages = continuation(problem, options);
+  std::vector<LabelledStart> starts = certificate_starts(problem, ilqg_controls, options.starts);
+  // The hybrid is never worse than either single set: their certified optima (zero
+  // where masked, so feasible here) are warm starts, polished under the requested law.
+  std::vector<Stage> polish = {stages.back()};
+  const std::size_t first_warm = starts.size();
+  std::vector<StageSolution> seeds;  // the single sets' optima, one per cross start
+  if (problem.actuators == ActuatorSet::kHybrid && options.cross_starts) {
+    for (ActuatorSet single : {ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
+      TranscriptionProblem sub = problem;
+      sub.actuators = single;
+      const CertifyResult sub_result = certify(sub, nullptr, options);
+      if (sub_result.controls.empty()) continue;
+      starts.push_back({"from " + std::string(to_string(single)),
+                        {sub_result.states, sub_result.controls}, true});
+      StageSolution seed;
+      seed.point = {sub_result.states, sub_result.controls};
+      seed.objective = sub_result.best_cost;
+      seed.status = "sub-problem";
+      seed.kkt = sub_result.kkt;
+      seeds.push_back(std::move(seed));
+    }
+  }
+  CertifyResult result;
+  std::vector<StartRun> runs;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const bool cross = i >= first_warm;
+    runs.push_back(run_start(problem, cross ? polish : stages, starts[i], runs,
+                             cross ? &seeds[i - first_warm] : nullptr));
+    result.starts.push_back(runs.back().report);
+  }
+  std::size_t best = runs.size();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const double cost = runs[i].report.cost;
+    if (!runs[i].report.kept_stage.empty() && (best == runs.size() || cost < result.best_cost)) {
+      result.best_cost = cost;
+      result.best_start = runs[i].report.label;
+      best = i;
+    }
+  }
+  if (best < runs.size()) {
+    const StageSolution& winner = runs[best].kept;
+    result.controls = winner.point.controls;
+    result.states = roll_out(problem, problem.plant, result.controls);
+    result.kkt = winner.kkt;
+    result.kkt_stage = runs[best].report.kept_stage;
+    result.projected_gradient = projected_gradient_norm(problem, result.controls);
+    result.max_constraint_violation = max_defect(problem, winner.point);
+  }
+  if (ilqg_controls) {
+    result.ilqg_cost = transcription_cost(problem, roll_out(problem, problem.plant, *ilqg_controls),
+                                          *ilqg_controls);
+  }
+  result.total_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+  return result;
+}
+
+}  // namespace has

@@ -1,0 +1,63 @@
+#include "certify/ipopt_solve.h"
+
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+#include <IpIpoptApplication.hpp>
+
+#include "certify/transcription_nlp.h"
+
+namespace has {
+
+StageSolution solve_transcription(const TranscriptionProblem& problem,
+                                  const PlantParameters& stage_plant,
+                                  const TranscriptionGuess& guess, const SolveSettings& settings,
+                                  const Multipliers* warm) {
+  if (static_cast<int>(guess.controls.size()) != problem.horizon ||
+      static_cast<int>(guess.states.size()) != problem.horizon + 1) {
+    throw std::invalid_argument("solve_transcription: the guess does not match the horizon");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline =
+      start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                  std::chrono::duration<double>(settings.max_seconds));
+  Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(problem, stage_plant, guess, warm, deadline);
+
+  // No console journal and no ipopt.opt: the application stays silent.
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  Ipopt::OptionsList& options = *app->Options();
+  options.SetStringValue("sb", "yes");
+  options.SetIntegerValue("print_level", 0);
+  options.SetStringValue("hessian_approximation", "exact");
+  options.SetStringValue("linear_solver", "mumps");
+  options.SetNumericValue("tol", settings.tol);
+  options.SetNumericValue("constr_viol_tol", settings.constr_viol_tol);
+  options.SetIntegerValue("max_iter", settings.max_iterations);
+  options.SetStringValue("mu_strategy", "adaptive");
+  if (warm) {
+    const bool with_multipliers = !warm->lambda.empty();
+    options.SetStringValue("warm_start_init_point", with_multipliers ? "yes" : "no");
+    options.SetNumericValue("mu_init", 1e-6);
+    for (const char* push : {"bound_push", "bound_frac", "warm_start_bound_push",
+                             "warm_start_bound_frac", "warm_start_slack_bound_push",
+                             "warm_start_slack_bound_frac", "warm_start_mult_bound_push"}) {
+      options.SetNumericValue(push, 1e-9);
+    }
+  }
+  std::istringstream no_option_file;
+  if (app->Initialize(no_option_file) != Ipopt::Solve_Succeeded) {
+    throw std::runtime_error("IPOPT could not be initialised");
+  }
+  app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
+  StageSolution solution = nlp->solution();
+  if (solution.point.controls.empty()) {  // IPOPT failed before finalize_solution
+    solution.point = guess;
+    solution.status = "ipopt_error";
+  }
+  solution.ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return solution;
+}
+
+}  // namespace has

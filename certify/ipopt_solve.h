@@ -1,0 +1,62 @@
+// One IPOPT solve of the direct transcription (certify/transcription_nlp.h) under a
+// given plant (slack law and width): the building block of the certificate's
+// continuation. IPOPT prints nothing (print_level 0, sb yes) and reads no option file.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "certify/transcription_problem.h"
+
+namespace has {
+
+// A full primal point: N + 1 states (states[0] = x0) and N controls. The states need
+// not satisfy the dynamics (an infeasible start is allowed).
+struct TranscriptionGuess {
+  std::vector<State> states;
+  std::vector<Control> controls;
+};
+
+struct SolveSettings {
+  double tol = 1e-10;         // IPOPT tol (scaled NLP error)
+  double constr_viol_tol = 1e-10;
+  int max_iterations = 400;
+  double max_seconds = 2.0;   // wall time, checked every iteration
+};
+
+// IPOPT's multipliers at a final iterate, to warm-start the next solve from:
+// bounds (n each) and constraints (m).
+struct Multipliers {
+  std::vector<double> z_lower, z_upper, lambda;
+};
+
+// IPOPT's residuals at its final iterate, unscaled, max norms
+// (IpoptCalculatedQuantities; over the free variables, fixed ones removed).
+struct KktResiduals {
+  double primal_infeasibility = 0.0;
+  double dual_infeasibility = 0.0;
+  double complementarity = 0.0;
+};
+
+struct StageSolution {
+  TranscriptionGuess point;    // IPOPT's final iterate
+  double objective = 0.0;      // V at that iterate (constraints may be violated)
+  std::string status;          // "success", "max_iterations", "wall_time", ...
+  bool success = false;        // IPOPT's SUCCESS (tol met)
+  int iterations = 0;
+  double ms = 0.0;
+  KktResiduals kkt;
+  Multipliers multipliers;
+};
+
+// Cold (warm == null): IPOPT's own initialisation, which moves the guess into the
+// interior of the box and starts the barrier at mu 0.1, a global-ish first look.
+// Warm: the guess and these multipliers kept as they are (bound pushes 1e-9) and the
+// barrier started at mu 1e-6, a local polish that stays in the guess's basin. A warm
+// solve with empty multipliers starts them from IPOPT's defaults.
+StageSolution solve_transcription(const TranscriptionProblem& problem,
+                                  const PlantParameters& stage_plant,
+                                  const TranscriptionGuess& guess, const SolveSettings& settings,
+                                  const Multipliers* warm = nullptr);
+
+}  // namespace has
