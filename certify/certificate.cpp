@@ -72,12 +72,17 @@ bool same_controls(const std::vector<Control>& a, const std::vector<Control>& b)
   return true;
 }
 
-// Keeps `solution` when its controls, re-rolled under the requested law, cost less
-// than what the start kept so far.
+// A later stage replaces the kept output unless it costs more than this (relative):
+// on a tie the later one wins, its residuals being those of a narrower law.
+constexpr double kStageTie = 1e-9;
+
+// Keeps `solution` when its controls, re-rolled under the requested law, cost no more
+// than what the start kept so far (up to the tie).
 void keep_if_cheaper(const TranscriptionProblem& problem, StageSolution solution,
                      const std::string& law, StartRun* run) {
   const double cost = honest_cost(problem, solution.point.controls);
-  if (!std::isfinite(cost) || (!run->report.kept_stage.empty() && cost >= run->report.cost)) return;
+  if (!std::isfinite(cost)) return;
+  if (!run->report.kept_stage.empty() && cost > run->report.cost * (1.0 + kStageTie)) return;
   run->report.cost = cost;
   run->report.kept_stage = law;
   run->report.ipopt_objective = solution.objective;

@@ -13,6 +13,7 @@ endfunction()
 
 add_subdirectory(model)
 add_subdirectory(engine)
+add_subdirectory(certify)
 add_subdirectory(scenario)
 add_subdirectory(plot)
 add_subdirectory(app)
