@@ -4,6 +4,7 @@
 # Scenario files for the executable live in tests/data; every test writes into a
 # temporary folder of its own and removes it.
 has_add_test(test_app
+  test_certify_command.cpp
   test_output_files.cpp
   test_plan_files.cpp
   test_record_command.cpp
