@@ -15,3 +15,9 @@ add_executable(bench_studio
   bench_render.cpp)
 target_compile_options(bench_studio PRIVATE ${HAS_WARNINGS})
 target_link_libraries(bench_studio PRIVATE has_sim has_render benchmark::benchmark_main)
+
+# The optimality benchmark: default plans against the IPOPT certificate on seeded
+# random scenarios (scripts/optimality.sh runs it; docs/optimality.md has the table).
+add_executable(optimality_suite optimality_suite.cpp)
+target_compile_options(optimality_suite PRIVATE ${HAS_WARNINGS})
+target_link_libraries(optimality_suite PRIVATE has_app CLI11::CLI11)

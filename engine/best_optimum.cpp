@@ -1,6 +1,7 @@
 #include "engine/best_optimum.h"
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <mutex>
@@ -14,6 +15,7 @@ struct Start {
   std::string label;
   std::vector<Control> controls;
   bool continuation = true;
+  std::vector<State> states;  // non-empty: a state guess, solved feasibility-driven first
 };
 
 struct Solved {
@@ -31,10 +33,13 @@ Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalCont
   IlqgOptions stage_options = ilqg;
   stage_options.cost_tolerance = options.stage_cost_tolerance;
   stage_options.max_iterations = options.stage_max_iterations;
+  bool guess = !start.states.empty();
   for (double w : start.continuation ? options.continuation_widths : std::vector<double>{}) {
     if (law == SlackLaw::kSmooth && w <= width) break;
     dynamics->set_slack(SlackLaw::kSmooth, w);
-    IlqgResult stage = solve_ilqg(*dynamics, problem, controls, stage_options);
+    IlqgResult stage = guess ? solve_fddp(*dynamics, problem, start.states, controls, stage_options)
+                             : solve_ilqg(*dynamics, problem, controls, stage_options);
+    guess = false;
     solved.iterations += stage.iterations;
     if (stage.termination == IlqgTermination::kCancelled) {
       solved.result = std::move(stage);
@@ -43,7 +48,8 @@ Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalCont
     controls = std::move(stage.plan.controls);
   }
   dynamics->set_slack(law, width);
-  solved.result = solve_ilqg(*dynamics, problem, controls, ilqg);
+  solved.result = guess ? solve_fddp(*dynamics, problem, start.states, controls, ilqg)
+                        : solve_ilqg(*dynamics, problem, controls, ilqg);
   solved.iterations += solved.result.iterations;
   return solved;
 }
@@ -54,12 +60,46 @@ std::string co_contraction_label(double level) {
   return text;
 }
 
+// A deterministic pseudo-random piecewise-constant sequence inside the effective box
+// (2 to 5 pieces): diverse starts that land in basins the structured ones miss.
+std::vector<Control> random_piecewise_controls(const OptimalControlProblem& problem, int which) {
+  std::uint64_t state = 0x2545f4914f6cdd1dULL * static_cast<std::uint64_t>(which + 1);
+  const auto uniform = [&state] {
+    state ^= state >> 12;
+    state ^= state << 25;
+    state ^= state >> 27;
+    return static_cast<double>((state * 0x2545f4914f6cdd1dULL) >> 11) * 0x1.0p-53;
+  };
+  const ControlBounds box = problem.effective_bounds();
+  const int n = problem.horizon;
+  const int pieces = 2 + which % 4;
+  std::vector<Control> controls(n);
+  for (int j = 0; j < pieces; ++j) {
+    Control u;
+    for (int c = 0; c < kControlDim; ++c) u[c] = box.lower[c] + uniform() * (box.upper[c] - box.lower[c]);
+    for (int k = j * n / pieces; k < (j + 1) * n / pieces; ++k) controls[k] = u;
+  }
+  return controls;
+}
+
 std::vector<Start> basic_starts(const OptimalControlProblem& problem, const EscapeOptions& options) {
-  std::vector<Start> starts{{"zero", std::vector<Control>(problem.horizon, Control::Zero())}};
+  std::vector<Start> starts{{"zero", std::vector<Control>(problem.horizon, Control::Zero()), true, {}}};
   const bool valves = control_enabled(problem.actuators, kValve1);
   for (double level : valves ? options.co_contraction_levels : std::vector<double>{}) {
     starts.push_back({co_contraction_label(level),
-                      std::vector<Control>(problem.horizon, Control(level, level, 0.0))});
+                      std::vector<Control>(problem.horizon, Control(level, level, 0.0)), true, {}});
+  }
+  for (int r = 0; r < options.random_starts; ++r) {
+    starts.push_back({"random " + std::to_string(r + 1), random_piecewise_controls(problem, r), true, {}});
+  }
+  if (options.straight_line_start) {
+    Start line{"straight line", std::vector<Control>(problem.horizon, Control::Zero()), true, {}};
+    const int n = problem.horizon;
+    for (int k = 0; k <= n; ++k) {
+      const double s = static_cast<double>(k) / n;
+      line.states.push_back((1.0 - s) * problem.x0 + s * problem.cost.x_des);
+    }
+    starts.push_back(std::move(line));
   }
   return starts;
 }
@@ -207,7 +247,7 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
   for (std::size_t s = 0; s < others.size(); ++s) {
     if (!sibling_best[s].have) continue;  // cancelled
     phase_two.run([&, s] {
-      Start warm{"from " + std::string(to_string(others[s])), {}, false};
+      Start warm{"from " + std::string(to_string(others[s])), {}, false, {}};
       for (const Control& u : sibling_best[s].controls) warm.controls.push_back(apply_mask(problem.actuators, u));
       const IlqgOptions ilqg = with_hooks(options, hooks, start, warm.label);
       outcome.finish(own.size() + s, warm.label,

@@ -30,6 +30,11 @@ struct EscapeOptions {
   // Smooth-flag widths, widest first; stages at or below a smooth law's own width are skipped.
   std::vector<double> continuation_widths = {0.05, 0.02, 0.01, 0.005, 0.002, 0.001, 0.0005};
   std::vector<double> co_contraction_levels = {0.3};       // constant vv1 = vv2 starts
+  // A feasibility-driven start (solve_fddp) from states on the straight line x0 -> x_des
+  // with zero controls: linearised along the line, not along a rollout that may leave
+  // the strings slack.
+  bool straight_line_start = true;
+  int random_starts = 2;  // deterministic pseudo-random piecewise-constant control starts
   bool cross_warm_starts = true;                   // start from the other actuator sets' plans
   // The smooth stages only have to find the basin: a loose tolerance and a cap.
   double stage_cost_tolerance = 1e-5;

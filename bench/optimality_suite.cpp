@@ -1,0 +1,144 @@
+// The optimality benchmark (docs/optimality.md): seeded random scenarios
+// (scenario/random_scenario.h), each planned by the default `plan` and certified by
+// the independent IPOPT certificate (`certify`, started from the plan and from its own
+// starts). A plan's ratio is its cost over the better of the two, both re-rolled on
+// the certificate's model, so 1 means the plan is the best known.
+//
+//   optimality_suite --out DIR [--count 200] [--seed 2011] [--first 0] [--threads N]
+//
+// writes DIR/cases/NAME.json (each scenario, for `hybrid-studio plan` or `certify`),
+// DIR/results.csv (one row per scenario) and DIR/optimality.md (the summary table).
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/certify_problem.h"
+#include "app/output_files.h"
+#include "scenario/random_scenario.h"
+#include "scenario/scenario_json.h"
+
+namespace {
+
+struct Row {
+  has::Scenario scenario;
+  double plan_cost = 0.0;     // re-rolled on the certificate's model
+  double certify_cost = 0.0;  // the certificate's best
+  double plan_ms = 0.0;
+  double certify_ms = 0.0;
+  std::string plan_start, certify_start, termination;
+  bool budget = false;
+  double ratio() const { return plan_cost / std::min(plan_cost, certify_cost); }
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(p * v.size())) - (p > 0 ? 1 : 0));
+  return v[k];
+}
+
+std::string csv_row(const Row& r) {
+  std::ostringstream out;
+  const has::Scenario& s = r.scenario;
+  out << s.name << ',' << has::to_string(s.actuators) << ',' << (s.slack == has::SlackLaw::kHard ? "hard" : "smooth")
+      << ',' << has::to_string(s.backend) << ',' << has::to_string(s.scheme) << ',' << has::format_double(s.horizon_s)
+      << ',' << has::format_double(s.dt) << ',' << has::format_double(r.plan_cost) << ','
+      << has::format_double(r.certify_cost) << ',' << has::format_double(r.ratio()) << ','
+      << has::format_double(r.plan_ms) << ',' << has::format_double(r.certify_ms) << ',' << r.plan_start << ','
+      << r.certify_start << ',' << r.termination << '\n';
+  return out.str();
+}
+
+std::string summary_markdown(const std::vector<Row>& rows, std::uint64_t seed) {
+  std::vector<double> ratios;
+  for (const Row& r : rows) ratios.push_back(r.ratio());
+  const auto within = [&](double tolerance) {
+    return std::count_if(ratios.begin(), ratios.end(), [&](double x) { return x <= 1.0 + tolerance; });
+  };
+  char text[512];
+  std::string md = "| scenarios (seed " + std::to_string(seed) + ") | within 0.1 % | within 1 % | median ratio | worst ratio |\n|---|---|---|---|---|\n";
+  std::snprintf(text, sizeof text, "| %zu | %ld (%.1f %%) | %ld (%.1f %%) | %.5f | %.4f |\n\n", rows.size(), within(1e-3),
+                100.0 * within(1e-3) / rows.size(), within(1e-2), 100.0 * within(1e-2) / rows.size(),
+                percentile(ratios, 0.5), percentile(ratios, 1.0));
+  md += text;
+  md += "| back-end | scenarios | plan p50 | plan p95 | plan max | certify p50 | certify max |\n|---|---|---|---|---|---|---|\n";
+  for (has::Backend b : {has::Backend::kAnalytic, has::Backend::kMujoco}) {
+    std::vector<double> plan, cert;
+    for (const Row& r : rows) {
+      if (r.scenario.backend != b) continue;
+      plan.push_back(r.plan_ms);
+      cert.push_back(r.certify_ms);
+    }
+    if (plan.empty()) continue;
+    std::snprintf(text, sizeof text, "| %s | %zu | %.0f ms | %.0f ms | %.0f ms | %.0f ms | %.0f ms |\n",
+                  std::string(has::to_string(b)).c_str(), plan.size(), percentile(plan, 0.5), percentile(plan, 0.95),
+                  percentile(plan, 1.0), percentile(cert, 0.5), percentile(cert, 1.0));
+    md += text;
+  }
+  md += "\nWorst ten:\n\n| scenario | actuators | slack | horizon | plan cost | best known | ratio |\n|---|---|---|---|---|---|---|\n";
+  std::vector<Row> sorted = rows;
+  std::sort(sorted.begin(), sorted.end(), [](const Row& a, const Row& b) { return a.ratio() > b.ratio(); });
+  for (std::size_t k = 0; k < std::min<std::size_t>(10, sorted.size()); ++k) {
+    const Row& r = sorted[k];
+    std::snprintf(text, sizeof text, "| %s | %s | %s | %.2f s | %.6g | %.6g | %.4f |\n", r.scenario.name.c_str(),
+                  std::string(has::to_string(r.scenario.actuators)).c_str(),
+                  r.scenario.slack == has::SlackLaw::kHard ? "hard" : "smooth", r.scenario.horizon_s, r.plan_cost,
+                  std::min(r.plan_cost, r.certify_cost), r.ratio());
+    md += text;
+  }
+  return md;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"The optimality benchmark: default plans against the IPOPT certificate on random scenarios"};
+  std::string out;
+  int count = 200, first = 0;
+  std::uint64_t seed = 2011;
+  app.add_option("--out", out, "Output folder")->required();
+  app.add_option("--count", count, "Number of scenarios")->check(CLI::Range(1, 100000));
+  app.add_option("--first", first, "Index of the first scenario")->check(CLI::Range(0, 100000));
+  app.add_option("--seed", seed, "Suite seed");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    has::ensure_output_folder(out + "/cases");
+    const has::ModelPtr m = has::load_ankle_model(has::default_model_path());
+    std::vector<Row> rows;
+    std::string csv = "scenario,actuators,slack,backend,scheme,horizon_s,dt,plan_cost,best_certify_cost,ratio,plan_ms,certify_ms,plan_start,certify_start,plan_termination\n";
+    for (int k = first; k < first + count; ++k) {
+      Row row;
+      row.scenario = has::random_scenario(seed, k);
+      has::save_scenario(row.scenario, out + "/cases/" + row.scenario.name + ".json");
+      const has::CertifyOutcome o = has::run_certify(row.scenario, m.get());
+      row.plan_cost = o.certificate.ilqg_cost;
+      row.certify_cost = o.certificate.best_cost;
+      row.plan_ms = o.plan_ms;
+      row.certify_ms = o.certify_ms;
+      row.plan_start = o.plan.result.best_start;
+      row.certify_start = o.certificate.best_start;
+      row.termination = std::string(has::to_string(o.plan.result.best.termination));
+      rows.push_back(row);
+      csv += csv_row(row);
+      std::printf("%s %-9s ratio %.5f  plan %.6g (%s, %.0f ms)  certify %.6g (%s, %.0f ms)\n", row.scenario.name.c_str(),
+                  std::string(has::to_string(row.scenario.actuators)).c_str(), row.ratio(), row.plan_cost,
+                  row.plan_start.c_str(), row.plan_ms, row.certify_cost, row.certify_start.c_str(), row.certify_ms);
+      std::fflush(stdout);
+    }
+    has::write_file_atomically(out + "/results.csv", csv);
+    const std::string md = summary_markdown(rows, seed);
+    has::write_file_atomically(out + "/optimality.md", md);
+    std::printf("\n%s", md.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "optimality_suite: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
