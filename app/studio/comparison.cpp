@@ -19,7 +19,8 @@ std::shared_ptr<const PublishedPlan> Comparison::plan(int i) const {
   if (!requested_ || i < 0 || i >= 3) return nullptr;
   std::shared_ptr<const PublishedPlan> p = threads_[i].latest();
   // An older answer is for a previous start: not shown.
-  return p && p->request_id >= ids_[i] ? p : nullptr;
+  // Only the finished search answers (an anytime plan of it is not the comparison's).
+  return p && (p->request_id > ids_[i] || (p->request_id == ids_[i] && p->final)) ? p : nullptr;
 }
 
 bool Comparison::complete() const {

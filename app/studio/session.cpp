@@ -153,9 +153,11 @@ std::uint64_t StudioSession::replan() {
   return submitted_;
 }
 
+// Pending until the final answer: an anytime plan of the newest request is shown but
+// the search behind it goes on.
 bool StudioSession::plan_pending() const {
   const std::uint64_t answered = adopted_ ? adopted_->request_id : 0;
-  return submitted_ > answered;
+  return submitted_ > answered || (adopted_ && !adopted_->final);
 }
 
 const Scenario* StudioSession::plan_settings() const {
@@ -185,7 +187,8 @@ void StudioSession::poll() {
   }
   std::shared_ptr<const PublishedPlan> newest = main_planner_.latest();
   const std::uint64_t adopted_id = adopted_ ? adopted_->request_id : 0;
-  if (newest && newest->request_id > adopted_id) {
+  // A newer request's plan, or a refinement (anytime) of the adopted request's.
+  if (newest && (newest->request_id > adopted_id || (newest->request_id == adopted_id && newest != adopted_))) {
     adopted_ = std::move(newest);
     start_trial();
     trial_dirty_ = false;

@@ -65,9 +65,11 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
     return s.label == best.best_start && s.cost == best.best.cost;
   });
   EXPECT_TRUE(labelled) << best.best_start;
-  // The zero start, the co-contraction start (valves enabled) and the two siblings.
+  // The zero start, the co-contraction start (valves enabled), two random starts, the
+  // straight line and the two siblings, in that order.
   EXPECT_EQ(best.starts.front().label, "zero");
-  EXPECT_EQ(best.starts.size(), control_enabled(set, kValve1) ? 4u : 3u);
+  EXPECT_EQ(best.starts.size(), control_enabled(set, kValve1) ? 7u : 6u);
+  EXPECT_EQ(best.starts.back().label.rfind("from ", 0), 0u) << best.starts.back().label;
 
   // Replayed through a fresh model with the requested law, the plan costs what it says
   // (so the continuation's smoothed stages do not leak into the result) ...
@@ -142,6 +144,49 @@ TEST(PlanBest, AlreadySetCancelFlagIsReported) {
     EXPECT_LE(r.best.iterations, 1);
     for (const StartReport& s : r.starts) EXPECT_LE(s.iterations, 1) << s.label;
   }
+}
+
+// The anytime publication: every improvement is cheaper than the one before, each is a
+// whole plan whose cost is that of its trajectory, and the last one is the result.
+TEST(PlanBest, AnytimeImprovementsDecreaseAndEndWithTheResult) {
+  const OptimalControlProblem problem = test::paper_problem(kCase2, ActuatorSet::kHybrid);
+  const AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, kSmoothWidth);
+  std::vector<double> costs;
+  std::vector<std::size_t> finished;
+  PlanHooks hooks;
+  hooks.on_improvement = [&](const PlanResult& so_far) {
+    costs.push_back(so_far.best.cost);
+    finished.push_back(so_far.starts.size());
+    const Trajectory& plan = so_far.best.plan;
+    ASSERT_EQ(plan.controls.size(), static_cast<size_t>(problem.horizon));
+    EXPECT_NEAR(problem.cost.total(plan.states, plan.controls), so_far.best.cost, 1e-12 * so_far.best.cost);
+  };
+  const PlanResult r = plan_best(dynamics, problem, SlackLaw::kHard, kSmoothWidth, {}, hooks);
+  ASSERT_FALSE(costs.empty());
+  for (std::size_t k = 1; k < costs.size(); ++k) {
+    EXPECT_LT(costs[k], costs[k - 1]) << "improvement " << k;
+    EXPECT_GE(finished[k], finished[k - 1]);
+  }
+  EXPECT_EQ(costs.back(), r.best.cost);
+  EXPECT_EQ(finished.front(), 1u) << "the first finished start is published at once";
+}
+
+// A budget far shorter than one start still returns a plan under the requested law,
+// says that the budget ended it, and never reports it as converged.
+TEST(PlanBest, AnExhaustedTimeBudgetReturnsTheBestPlanSoFar) {
+  const OptimalControlProblem problem = test::paper_problem(kCase1, ActuatorSet::kPneumaticOnly);
+  const AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, kSmoothWidth);
+  EscapeOptions options;
+  options.budget_ms = 0.01;  // below one ILQG iteration of this 150-step problem
+  const PlanResult r = plan_best(dynamics, problem, SlackLaw::kHard, kSmoothWidth, options);
+  EXPECT_TRUE(r.budget_exhausted);
+  EXPECT_FALSE(r.cancelled);
+  ASSERT_FALSE(r.starts.empty());
+  EXPECT_EQ(r.best.termination, IlqgTermination::kTimeBudget);
+  EXPECT_FALSE(is_converged(r.best.termination));
+  AnalyticDynamics fresh = test::analytic_dynamics(SlackLaw::kHard, kSmoothWidth);
+  const std::vector<State> replay = rollout(fresh, problem.x0, r.best.plan.controls);
+  EXPECT_NEAR(problem.cost.total(replay, r.best.plan.controls), r.best.cost, 1e-12 * r.best.cost);
 }
 
 }  // namespace
