@@ -15,3 +15,8 @@ add_executable(bench_studio
   bench_render.cpp)
 target_compile_options(bench_studio PRIVATE ${HAS_WARNINGS})
 target_link_libraries(bench_studio PRIVATE has_sim has_render benchmark::benchmark_main)
+
+# The IPOPT certificate on the paper's twelve runs (docs/certificate.md).
+add_executable(bench_certify bench_certify.cpp)
+target_compile_options(bench_certify PRIVATE ${HAS_WARNINGS})
+target_link_libraries(bench_certify PRIVATE has_app benchmark::benchmark_main)

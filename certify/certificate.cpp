@@ -141,8 +141,8 @@ CertifyResult certify(const TranscriptionProblem& problem,
   const std::vector<Stage> stages = continuation(problem, options);
   std::vector<LabelledStart> starts = certificate_starts(problem, ilqg_controls, options.starts);
   // The hybrid is never worse than either single set: their certified optima (zero
-  // where masked, so feasible here) are warm starts, polished under the requested law.
-  std::vector<Stage> polish = {stages.back()};
+  // where masked, so feasible here) are warm starts, and candidates themselves.
+  const std::vector<Stage> polish = {stages.back()};
   const std::size_t first_warm = starts.size();
   std::vector<StageSolution> seeds;  // the single sets' optima, one per cross start
   if (problem.actuators == ActuatorSet::kHybrid && options.cross_starts) {
@@ -164,8 +164,11 @@ CertifyResult certify(const TranscriptionProblem& problem,
   CertifyResult result;
   std::vector<StartRun> runs;
   for (std::size_t i = 0; i < starts.size(); ++i) {
+    // A start that is a plan already (ILQG's, the single sets' optima) is polished under
+    // the requested law only: a continuation through wide smooth flags would lead it
+    // into the basin the cold starts find anyway.
     const bool cross = i >= first_warm;
-    runs.push_back(run_start(problem, cross ? polish : stages, starts[i], runs,
+    runs.push_back(run_start(problem, starts[i].warm ? polish : stages, starts[i], runs,
                              cross ? &seeds[i - first_warm] : nullptr));
     result.starts.push_back(runs.back().report);
   }

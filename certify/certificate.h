@@ -25,8 +25,11 @@ struct CertifyOptions {
   // Smooth-flag widths before the requested law, widest first; for a smooth request
   // only the widths wider than its own are used.
   std::vector<double> continuation_widths = {0.05, 0.02, 0.01, 0.005};
-  SolveSettings stage = {1e-8, 1e-8, 150, 1.0};          // the continuation stages
-  SolveSettings final_stage = {1e-10, 1e-10, 150, 1.5};  // under the requested law
+  // A smooth stage converges in 20 to 60 iterations on the paper's runs; a hard-flag
+  // stage that has not converged by 100 is cycling on the flag's jumps (more
+  // iterations did not lower the re-rolled cost, docs/certificate.md).
+  SolveSettings stage = {1e-8, 1e-8, 100, 1.0};          // the continuation stages
+  SolveSettings final_stage = {1e-10, 1e-10, 100, 1.5};  // under the requested law
   StartOptions starts;
   // For the hybrid: certify the motor-only and pneumatic-only problems first and
   // start from their optima too ("from motor", "from pneumatic").

@@ -22,7 +22,8 @@ struct LabelledStart {
   bool warm = false;  // a plan already: its first solve is a local polish (ipopt_solve.h)
 };
 
-// In this order: "ilqg" (the given controls rolled out, when non-null; warm), "zero"
+// In this order: "ilqg" (the given controls rolled out, when non-null; warm: only
+// polished under the requested law, certify/certificate.h), "zero"
 // (zero controls rolled out), "straight line" (states x0 -> x_des linearly, zero
 // controls: an infeasible start), "co-contraction L" for each level, "random S".
 // Rollouts use problem.plant; every control is inside the effective box.
