@@ -1,7 +1,7 @@
 // The IPOPT certificate (certify/) on the paper's six runs under both Wu orders: one
 // whole certify() call per iteration (wall time: IPOPT is single-threaded, but the
-// solves are long enough that the machine's load shows). Counters: the certified
-// cost and the total IPOPT iterations over all starts. See docs/certificate.md.
+// solves are long enough that the machine's load shows). Counter: the total IPOPT
+// iterations over all starts. The costs are in docs/certificate.md.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -29,7 +29,6 @@ void BM_Certify(benchmark::State& state, int which, ActuatorSet set, Control wu)
   }
   int iterations = 0;
   for (const CertifyStart& s : result.starts) iterations += s.iterations;
-  state.counters["cost"] = result.best_cost;
   state.counters["ipopt_iterations"] = iterations;
 }
 

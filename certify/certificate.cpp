@@ -55,19 +55,25 @@ double honest_cost(const TranscriptionProblem& problem, const std::vector<Contro
 
 struct StartRun {
   CertifyStart report;
-  std::vector<Control> first_controls;  // after the first stage
+  StageSolution first;                  // the first stage's output
   StageSolution kept;                   // the cheapest stage output (re-rolled cost)
 };
 
-// Two first-stage points this close (controls live in [-1, 1]; the stages stop at
-// tol 1e-8) continue, by the same local warm-started stages, to the same optimum:
-// the later start stops there.
+// Two first-stage optima this alike are one point: the later start stops there.
+// Deliberately strict: the same wide-flag optimum reached from two starts often
+// differs by 1e-4 in its controls (flat directions such as a valve whose string is
+// slack), and those small differences end in different points after the hard-flag
+// stage, on which IPOPT cycles; merging them (tried at 1e-6 in cost, 1e-3 in
+// controls) halved the time but lost 2 % on Case 1 pneumatic.
+constexpr double kSameObjective = 1e-9;
 constexpr double kSameControls = 1e-5;
 
-bool same_controls(const std::vector<Control>& a, const std::vector<Control>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    if ((a[k] - b[k]).cwiseAbs().maxCoeff() > kSameControls) return false;
+bool same_optimum(const StageSolution& a, const StageSolution& b) {
+  if (a.point.controls.size() != b.point.controls.size()) return false;
+  const double scale = std::max(std::abs(a.objective), std::abs(b.objective));
+  if (std::abs(a.objective - b.objective) > kSameObjective * scale) return false;
+  for (std::size_t k = 0; k < a.point.controls.size(); ++k) {
+    if ((a.point.controls[k] - b.point.controls[k]).cwiseAbs().maxCoeff() > kSameControls) return false;
   }
   return true;
 }
@@ -111,9 +117,9 @@ StartRun run_start(const TranscriptionProblem& problem, const std::vector<Stage>
     run.report.ms += solution.ms;
     point = solution.point;
     if (s == 0 && stages.size() > 1) {
-      run.first_controls = solution.point.controls;
+      run.first = solution;
       for (const StartRun& other : earlier) {
-        if (!same_controls(other.first_controls, run.first_controls)) continue;
+        if (other.first.point.controls.empty() || !same_optimum(other.first, run.first)) continue;
         const int iterations = run.report.iterations;
         const double ms = run.report.ms;
         run.report = other.report;
