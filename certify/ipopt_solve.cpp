@@ -1,6 +1,7 @@
 #include "certify/ipopt_solve.h"
 
 #include <chrono>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,6 +19,11 @@ StageSolution solve_transcription(const TranscriptionProblem& problem,
       static_cast<int>(guess.states.size()) != problem.horizon + 1) {
     throw std::invalid_argument("solve_transcription: the guess does not match the horizon");
   }
+  // Debian's sequential MUMPS keeps global state and is not known to be thread-safe:
+  // concurrent callers (a benchmark's worker threads) take turns. The clock starts
+  // once the turn has come, so waiting does not eat the wall-time cap.
+  static std::mutex mumps;
+  const std::lock_guard<std::mutex> one_solve_at_a_time(mumps);
   const auto start = std::chrono::steady_clock::now();
   const auto deadline =
       start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(

@@ -1,6 +1,8 @@
 // One IPOPT solve of the direct transcription (certify/transcription_nlp.h) under a
 // given plant (slack law and width): the building block of the certificate's
 // continuation. IPOPT prints nothing (print_level 0, sb yes) and reads no option file.
+// Safe to call from several threads: the IPOPT solves themselves take turns (MUMPS),
+// so threads gain nothing but do no harm.
 #pragma once
 
 #include <string>

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "certify/certificate.h"
@@ -163,6 +164,28 @@ TEST(ReducedGradient, AgreesWithCentralDifferencesOfTheRolledOutCost) {
       EXPECT_NEAR(gradient[k][j], (cost(up) - cost(down)) / (2 * h), 1e-7) << k << ", " << j;
     }
   }
+}
+
+TEST(Certificate, ConcurrentCallsGiveTheSequentialResult) {
+  // The IPOPT solves take turns (certify/ipopt_solve.h); each call's result must be
+  // the one it gets alone, bit for bit (IPOPT is deterministic), whatever the
+  // interleaving. Short problems; the wall-time caps are far away.
+  TranscriptionProblem motor = paper_transcription(2, ActuatorSet::kMotorOnly);
+  motor.horizon = 40;
+  TranscriptionProblem pneumatic = paper_transcription(1, ActuatorSet::kPneumaticOnly);
+  pneumatic.horizon = 40;
+  pneumatic.x0 = State(-0.7, 0.0, 0.6, 0.6, 0.0);
+  const CertifyResult motor_alone = certify(motor, nullptr);
+  const CertifyResult pneumatic_alone = certify(pneumatic, nullptr);
+  CertifyResult motor_threaded, pneumatic_threaded;
+  std::thread a([&] { motor_threaded = certify(motor, nullptr); });
+  std::thread b([&] { pneumatic_threaded = certify(pneumatic, nullptr); });
+  a.join();
+  b.join();
+  EXPECT_EQ(motor_threaded.best_cost, motor_alone.best_cost);
+  EXPECT_EQ(motor_threaded.controls, motor_alone.controls);
+  EXPECT_EQ(pneumatic_threaded.best_cost, pneumatic_alone.best_cost);
+  EXPECT_EQ(pneumatic_threaded.controls, pneumatic_alone.controls);
 }
 
 TEST(Certificate, RefusesABadProblemOrAPlanOfTheWrongLength) {
