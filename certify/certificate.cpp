@@ -136,6 +136,47 @@ StartRun run_start(const TranscriptionProblem& problem, const std::vector<Stage>
   return run;
 }
 
+// The hybrid is never worse than either single set: their certified optima (zero
+// where masked, so feasible here) become warm starts ("from motor", "from
+// pneumatic") and, unchanged, candidates (the seeds, one per such start).
+void add_cross_starts(const TranscriptionProblem& problem, const CertifyOptions& options,
+                      std::vector<LabelledStart>* starts, std::vector<StageSolution>* seeds) {
+  for (ActuatorSet single : {ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
+    TranscriptionProblem sub = problem;
+    sub.actuators = single;
+    const CertifyResult sub_result = certify(sub, nullptr, options);
+    if (sub_result.controls.empty()) continue;
+    starts->push_back({"from " + std::string(to_string(single)),
+                       {sub_result.states, sub_result.controls}, true});
+    StageSolution seed;
+    seed.point = {sub_result.states, sub_result.controls};
+    seed.objective = sub_result.best_cost;
+    seed.status = "sub-problem";
+    seed.kkt = sub_result.kkt;
+    seeds->push_back(std::move(seed));
+  }
+}
+
+// Fills the result's best from the cheapest start (by re-rolled cost).
+void take_best(const TranscriptionProblem& problem, const std::vector<StartRun>& runs,
+               CertifyResult* result) {
+  std::size_t best = runs.size();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].report.kept_stage.empty()) continue;
+    if (best == runs.size() || runs[i].report.cost < runs[best].report.cost) best = i;
+  }
+  if (best == runs.size()) return;
+  const StageSolution& winner = runs[best].kept;
+  result->best_cost = runs[best].report.cost;
+  result->best_start = runs[best].report.label;
+  result->controls = winner.point.controls;
+  result->states = roll_out(problem, problem.plant, result->controls);
+  result->kkt = winner.kkt;
+  result->kkt_stage = runs[best].report.kept_stage;
+  result->projected_gradient = projected_gradient_norm(problem, result->controls);
+  result->max_constraint_violation = max_defect(problem, winner.point);
+}
+
 }  // namespace
 
 CertifyResult certify(const TranscriptionProblem& problem,
@@ -145,60 +186,26 @@ CertifyResult certify(const TranscriptionProblem& problem,
   }
   const auto begin = std::chrono::steady_clock::now();
   const std::vector<Stage> stages = continuation(problem, options);
-  std::vector<LabelledStart> starts = certificate_starts(problem, ilqg_controls, options.starts);
-  // The hybrid is never worse than either single set: their certified optima (zero
-  // where masked, so feasible here) are warm starts, and candidates themselves.
+  // A start that is a plan already (ILQG's, the single sets' optima) is polished under
+  // the requested law only: a continuation through wide smooth flags would lead it
+  // into the basin the cold starts find anyway.
   const std::vector<Stage> polish = {stages.back()};
-  const std::size_t first_warm = starts.size();
-  std::vector<StageSolution> seeds;  // the single sets' optima, one per cross start
+  std::vector<LabelledStart> starts = certificate_starts(problem, ilqg_controls, options.starts);
+  const std::size_t first_cross = starts.size();
+  std::vector<StageSolution> seeds;
   if (problem.actuators == ActuatorSet::kHybrid && options.cross_starts) {
-    for (ActuatorSet single : {ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
-      TranscriptionProblem sub = problem;
-      sub.actuators = single;
-      const CertifyResult sub_result = certify(sub, nullptr, options);
-      if (sub_result.controls.empty()) continue;
-      starts.push_back({"from " + std::string(to_string(single)),
-                        {sub_result.states, sub_result.controls}, true});
-      StageSolution seed;
-      seed.point = {sub_result.states, sub_result.controls};
-      seed.objective = sub_result.best_cost;
-      seed.status = "sub-problem";
-      seed.kkt = sub_result.kkt;
-      seeds.push_back(std::move(seed));
-    }
+    add_cross_starts(problem, options, &starts, &seeds);
   }
   CertifyResult result;
   std::vector<StartRun> runs;
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    // A start that is a plan already (ILQG's, the single sets' optima) is polished under
-    // the requested law only: a continuation through wide smooth flags would lead it
-    // into the basin the cold starts find anyway.
-    const bool cross = i >= first_warm;
-    runs.push_back(run_start(problem, starts[i].warm ? polish : stages, starts[i], runs,
-                             cross ? &seeds[i - first_warm] : nullptr));
+    const StageSolution* seed = i >= first_cross ? &seeds[i - first_cross] : nullptr;
+    runs.push_back(run_start(problem, starts[i].warm ? polish : stages, starts[i], runs, seed));
     result.starts.push_back(runs.back().report);
   }
-  std::size_t best = runs.size();
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const double cost = runs[i].report.cost;
-    if (!runs[i].report.kept_stage.empty() && (best == runs.size() || cost < result.best_cost)) {
-      result.best_cost = cost;
-      result.best_start = runs[i].report.label;
-      best = i;
-    }
-  }
-  if (best < runs.size()) {
-    const StageSolution& winner = runs[best].kept;
-    result.controls = winner.point.controls;
-    result.states = roll_out(problem, problem.plant, result.controls);
-    result.kkt = winner.kkt;
-    result.kkt_stage = runs[best].report.kept_stage;
-    result.projected_gradient = projected_gradient_norm(problem, result.controls);
-    result.max_constraint_violation = max_defect(problem, winner.point);
-  }
+  take_best(problem, runs, &result);
   if (ilqg_controls) {
-    result.ilqg_cost = transcription_cost(problem, roll_out(problem, problem.plant, *ilqg_controls),
-                                          *ilqg_controls);
+    result.ilqg_cost = honest_cost(problem, *ilqg_controls);
   }
   result.total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();

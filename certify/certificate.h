@@ -43,7 +43,8 @@ struct CertifyStart {
   std::string kept_stage;     // the stage whose output is kept: "smooth 0.01", "hard", ...
   std::string status;         // IPOPT's status of that stage
   int iterations = 0;         // over all stages
-  double ms = 0.0;            // over all stages
+  double ms = 0.0;            // over all stages (a cross start: its polish; the single
+                              // set's certificate counts in total_ms only)
 };
 
 struct CertifyResult {

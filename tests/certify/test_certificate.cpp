@@ -78,7 +78,7 @@ TEST(Certificate, MaskedControlsAreExactlyZero) {
   TranscriptionProblem pneumatic = paper_transcription(1, ActuatorSet::kPneumaticOnly);
   pneumatic.horizon = 50;
   pneumatic.x0 = State(-0.7, 0.0, 0.6, 0.6, 0.0);
-  const CertifyResult r = certify(pneumatic, nullptr);
+  const CertifyResult r = certify(other, nullptr);
   ASSERT_EQ(r.controls.size(), 50u);
   double valve_use = 0.0;
   for (const Control& u : r.controls) {
@@ -169,23 +169,23 @@ TEST(ReducedGradient, AgreesWithCentralDifferencesOfTheRolledOutCost) {
 TEST(Certificate, ConcurrentCallsGiveTheSequentialResult) {
   // The IPOPT solves take turns (certify/ipopt_solve.h); each call's result must be
   // the one it gets alone, bit for bit (IPOPT is deterministic), whatever the
-  // interleaving. Short problems; the wall-time caps are far away.
+  // interleaving. Two short, different motor-only problems (cheap: no valve starts);
+  // the wall-time caps are far away.
   TranscriptionProblem motor = paper_transcription(2, ActuatorSet::kMotorOnly);
   motor.horizon = 40;
-  TranscriptionProblem pneumatic = paper_transcription(1, ActuatorSet::kPneumaticOnly);
-  pneumatic.horizon = 40;
-  pneumatic.x0 = State(-0.7, 0.0, 0.6, 0.6, 0.0);
+  TranscriptionProblem other = paper_transcription(1, ActuatorSet::kMotorOnly);
+  other.horizon = 30;
   const CertifyResult motor_alone = certify(motor, nullptr);
-  const CertifyResult pneumatic_alone = certify(pneumatic, nullptr);
-  CertifyResult motor_threaded, pneumatic_threaded;
+  const CertifyResult other_alone = certify(other, nullptr);
+  CertifyResult motor_threaded, other_threaded;
   std::thread a([&] { motor_threaded = certify(motor, nullptr); });
-  std::thread b([&] { pneumatic_threaded = certify(pneumatic, nullptr); });
+  std::thread b([&] { other_threaded = certify(other, nullptr); });
   a.join();
   b.join();
   EXPECT_EQ(motor_threaded.best_cost, motor_alone.best_cost);
   EXPECT_EQ(motor_threaded.controls, motor_alone.controls);
-  EXPECT_EQ(pneumatic_threaded.best_cost, pneumatic_alone.best_cost);
-  EXPECT_EQ(pneumatic_threaded.controls, pneumatic_alone.controls);
+  EXPECT_EQ(other_threaded.best_cost, other_alone.best_cost);
+  EXPECT_EQ(other_threaded.controls, other_alone.controls);
 }
 
 TEST(Certificate, RefusesABadProblemOrAPlanOfTheWrongLength) {
