@@ -78,7 +78,7 @@ TEST(Certificate, MaskedControlsAreExactlyZero) {
   TranscriptionProblem pneumatic = paper_transcription(1, ActuatorSet::kPneumaticOnly);
   pneumatic.horizon = 50;
   pneumatic.x0 = State(-0.7, 0.0, 0.6, 0.6, 0.0);
-  const CertifyResult r = certify(other, nullptr);
+  const CertifyResult r = certify(pneumatic, nullptr);
   ASSERT_EQ(r.controls.size(), 50u);
   double valve_use = 0.0;
   for (const Control& u : r.controls) {
