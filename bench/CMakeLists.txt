@@ -21,3 +21,8 @@ target_link_libraries(bench_studio PRIVATE has_sim has_render benchmark::benchma
 add_executable(optimality_suite optimality_suite.cpp)
 target_compile_options(optimality_suite PRIVATE ${HAS_WARNINGS})
 target_link_libraries(optimality_suite PRIVATE has_app CLI11::CLI11)
+
+# The IPOPT certificate on the paper's twelve runs (docs/certificate.md).
+add_executable(bench_certify bench_certify.cpp)
+target_compile_options(bench_certify PRIVATE ${HAS_WARNINGS})
+target_link_libraries(bench_certify PRIVATE has_app benchmark::benchmark_main)

@@ -55,19 +55,25 @@ double honest_cost(const TranscriptionProblem& problem, const std::vector<Contro
 
 struct StartRun {
   CertifyStart report;
-  std::vector<Control> first_controls;  // after the first stage
+  StageSolution first;                  // the first stage's output
   StageSolution kept;                   // the cheapest stage output (re-rolled cost)
 };
 
-// Two first-stage points this close (controls live in [-1, 1]; the stages stop at
-// tol 1e-8) continue, by the same local warm-started stages, to the same optimum:
-// the later start stops there.
+// Two first-stage optima this alike are one point: the later start stops there.
+// Deliberately strict: the same wide-flag optimum reached from two starts often
+// differs by 1e-4 in its controls (flat directions such as a valve whose string is
+// slack), and those small differences end in different points after the hard-flag
+// stage, on which IPOPT cycles; merging them (tried at 1e-6 in cost, 1e-3 in
+// controls) halved the time but lost 2 % on Case 1 pneumatic.
+constexpr double kSameObjective = 1e-9;
 constexpr double kSameControls = 1e-5;
 
-bool same_controls(const std::vector<Control>& a, const std::vector<Control>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    if ((a[k] - b[k]).cwiseAbs().maxCoeff() > kSameControls) return false;
+bool same_optimum(const StageSolution& a, const StageSolution& b) {
+  if (a.point.controls.size() != b.point.controls.size()) return false;
+  const double scale = std::max(std::abs(a.objective), std::abs(b.objective));
+  if (std::abs(a.objective - b.objective) > kSameObjective * scale) return false;
+  for (std::size_t k = 0; k < a.point.controls.size(); ++k) {
+    if ((a.point.controls[k] - b.point.controls[k]).cwiseAbs().maxCoeff() > kSameControls) return false;
   }
   return true;
 }
@@ -111,9 +117,9 @@ StartRun run_start(const TranscriptionProblem& problem, const std::vector<Stage>
     run.report.ms += solution.ms;
     point = solution.point;
     if (s == 0 && stages.size() > 1) {
-      run.first_controls = solution.point.controls;
+      run.first = solution;
       for (const StartRun& other : earlier) {
-        if (!same_controls(other.first_controls, run.first_controls)) continue;
+        if (other.first.point.controls.empty() || !same_optimum(other.first, run.first)) continue;
         const int iterations = run.report.iterations;
         const double ms = run.report.ms;
         run.report = other.report;
@@ -130,6 +136,47 @@ StartRun run_start(const TranscriptionProblem& problem, const std::vector<Stage>
   return run;
 }
 
+// The hybrid is never worse than either single set: their certified optima (zero
+// where masked, so feasible here) become warm starts ("from motor", "from
+// pneumatic") and, unchanged, candidates (the seeds, one per such start).
+void add_cross_starts(const TranscriptionProblem& problem, const CertifyOptions& options,
+                      std::vector<LabelledStart>* starts, std::vector<StageSolution>* seeds) {
+  for (ActuatorSet single : {ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
+    TranscriptionProblem sub = problem;
+    sub.actuators = single;
+    const CertifyResult sub_result = certify(sub, nullptr, options);
+    if (sub_result.controls.empty()) continue;
+    starts->push_back({"from " + std::string(to_string(single)),
+                       {sub_result.states, sub_result.controls}, true});
+    StageSolution seed;
+    seed.point = {sub_result.states, sub_result.controls};
+    seed.objective = sub_result.best_cost;
+    seed.status = "sub-problem";
+    seed.kkt = sub_result.kkt;
+    seeds->push_back(std::move(seed));
+  }
+}
+
+// Fills the result's best from the cheapest start (by re-rolled cost).
+void take_best(const TranscriptionProblem& problem, const std::vector<StartRun>& runs,
+               CertifyResult* result) {
+  std::size_t best = runs.size();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].report.kept_stage.empty()) continue;
+    if (best == runs.size() || runs[i].report.cost < runs[best].report.cost) best = i;
+  }
+  if (best == runs.size()) return;
+  const StageSolution& winner = runs[best].kept;
+  result->best_cost = runs[best].report.cost;
+  result->best_start = runs[best].report.label;
+  result->controls = winner.point.controls;
+  result->states = roll_out(problem, problem.plant, result->controls);
+  result->kkt = winner.kkt;
+  result->kkt_stage = runs[best].report.kept_stage;
+  result->projected_gradient = projected_gradient_norm(problem, result->controls);
+  result->max_constraint_violation = max_defect(problem, winner.point);
+}
+
 }  // namespace
 
 CertifyResult certify(const TranscriptionProblem& problem,
@@ -139,57 +186,26 @@ CertifyResult certify(const TranscriptionProblem& problem,
   }
   const auto begin = std::chrono::steady_clock::now();
   const std::vector<Stage> stages = continuation(problem, options);
+  // A start that is a plan already (ILQG's, the single sets' optima) is polished under
+  // the requested law only: a continuation through wide smooth flags would lead it
+  // into the basin the cold starts find anyway.
+  const std::vector<Stage> polish = {stages.back()};
   std::vector<LabelledStart> starts = certificate_starts(problem, ilqg_controls, options.starts);
-  // The hybrid is never worse than either single set: their certified optima (zero
-  // where masked, so feasible here) are warm starts, polished under the requested law.
-  std::vector<Stage> polish = {stages.back()};
-  const std::size_t first_warm = starts.size();
-  std::vector<StageSolution> seeds;  // the single sets' optima, one per cross start
+  const std::size_t first_cross = starts.size();
+  std::vector<StageSolution> seeds;
   if (problem.actuators == ActuatorSet::kHybrid && options.cross_starts) {
-    for (ActuatorSet single : {ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
-      TranscriptionProblem sub = problem;
-      sub.actuators = single;
-      const CertifyResult sub_result = certify(sub, nullptr, options);
-      if (sub_result.controls.empty()) continue;
-      starts.push_back({"from " + std::string(to_string(single)),
-                        {sub_result.states, sub_result.controls}, true});
-      StageSolution seed;
-      seed.point = {sub_result.states, sub_result.controls};
-      seed.objective = sub_result.best_cost;
-      seed.status = "sub-problem";
-      seed.kkt = sub_result.kkt;
-      seeds.push_back(std::move(seed));
-    }
+    add_cross_starts(problem, options, &starts, &seeds);
   }
   CertifyResult result;
   std::vector<StartRun> runs;
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    const bool cross = i >= first_warm;
-    runs.push_back(run_start(problem, cross ? polish : stages, starts[i], runs,
-                             cross ? &seeds[i - first_warm] : nullptr));
+    const StageSolution* seed = i >= first_cross ? &seeds[i - first_cross] : nullptr;
+    runs.push_back(run_start(problem, starts[i].warm ? polish : stages, starts[i], runs, seed));
     result.starts.push_back(runs.back().report);
   }
-  std::size_t best = runs.size();
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const double cost = runs[i].report.cost;
-    if (!runs[i].report.kept_stage.empty() && (best == runs.size() || cost < result.best_cost)) {
-      result.best_cost = cost;
-      result.best_start = runs[i].report.label;
-      best = i;
-    }
-  }
-  if (best < runs.size()) {
-    const StageSolution& winner = runs[best].kept;
-    result.controls = winner.point.controls;
-    result.states = roll_out(problem, problem.plant, result.controls);
-    result.kkt = winner.kkt;
-    result.kkt_stage = runs[best].report.kept_stage;
-    result.projected_gradient = projected_gradient_norm(problem, result.controls);
-    result.max_constraint_violation = max_defect(problem, winner.point);
-  }
+  take_best(problem, runs, &result);
   if (ilqg_controls) {
-    result.ilqg_cost = transcription_cost(problem, roll_out(problem, problem.plant, *ilqg_controls),
-                                          *ilqg_controls);
+    result.ilqg_cost = honest_cost(problem, *ilqg_controls);
   }
   result.total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();

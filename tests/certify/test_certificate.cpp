@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "certify/certificate.h"
@@ -163,6 +164,28 @@ TEST(ReducedGradient, AgreesWithCentralDifferencesOfTheRolledOutCost) {
       EXPECT_NEAR(gradient[k][j], (cost(up) - cost(down)) / (2 * h), 1e-7) << k << ", " << j;
     }
   }
+}
+
+TEST(Certificate, ConcurrentCallsGiveTheSequentialResult) {
+  // The IPOPT solves take turns (certify/ipopt_solve.h); each call's result must be
+  // the one it gets alone, bit for bit (IPOPT is deterministic), whatever the
+  // interleaving. Two short, different motor-only problems (cheap: no valve starts);
+  // the wall-time caps are far away.
+  TranscriptionProblem motor = paper_transcription(2, ActuatorSet::kMotorOnly);
+  motor.horizon = 40;
+  TranscriptionProblem other = paper_transcription(1, ActuatorSet::kMotorOnly);
+  other.horizon = 30;
+  const CertifyResult motor_alone = certify(motor, nullptr);
+  const CertifyResult other_alone = certify(other, nullptr);
+  CertifyResult motor_threaded, other_threaded;
+  std::thread a([&] { motor_threaded = certify(motor, nullptr); });
+  std::thread b([&] { other_threaded = certify(other, nullptr); });
+  a.join();
+  b.join();
+  EXPECT_EQ(motor_threaded.best_cost, motor_alone.best_cost);
+  EXPECT_EQ(motor_threaded.controls, motor_alone.controls);
+  EXPECT_EQ(other_threaded.best_cost, other_alone.best_cost);
+  EXPECT_EQ(other_threaded.controls, other_alone.controls);
 }
 
 TEST(Certificate, RefusesABadProblemOrAPlanOfTheWrongLength) {
