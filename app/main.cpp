@@ -8,7 +8,11 @@
 // Every failure prints one line naming the problem and exits non-zero.
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdio>
+#include <mutex>
+
+#include <unistd.h>
 #include <iostream>
 
 #include "app/certify_command.h"
@@ -22,18 +26,47 @@
 
 namespace {
 
-int plan_command(const std::string& scenario_path, const std::string& out, bool single_start) {
+// Progress on the terminal for plans that take more than a second: at most one line
+// a second, from the solving threads (serialised here); only when stderr is a
+// terminal, so logs and scripts see just the result.
+class TerminalProgress {
+ public:
+  has::PlanHooks hooks() {
+    has::PlanHooks h;
+    if (!isatty(STDERR_FILENO)) return h;
+    h.on_progress = [this](const std::string& start, int iteration, double cost) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const double s = std::chrono::duration<double>(Clock::now() - begin_).count();
+      if (s < next_s_) return;
+      next_s_ = s + 1.0;
+      std::fprintf(stderr, "plan: %.0f s  start %s  iteration %d  cost %.6g\n", s, start.c_str(), iteration, cost);
+    };
+    return h;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::mutex mutex_;
+  Clock::time_point begin_ = Clock::now();
+  double next_s_ = 1.0;
+};
+
+int plan_command(const std::string& scenario_path, const std::string& out, bool single_start,
+                 double budget_s) {
   const has::Scenario scenario = has::load_scenario(scenario_path);
   has::ensure_output_folder(out);  // before the solve, so a bad folder fails at once
   const has::ModelPtr m = has::load_scenario_model(scenario);
   has::EscapeOptions escape;
   escape.enabled = !single_start;
-  const has::PlanOutcome outcome = has::run_plan(scenario, m.get(), escape);
+  escape.budget_ms = 1000.0 * budget_s;
+  TerminalProgress progress;
+  const has::PlanOutcome outcome = has::run_plan(scenario, m.get(), escape, progress.hooks());
   has::write_plan_files(outcome, out);
   const has::IlqgResult& best = outcome.result.best;
   const has::ControlTotals totals = has::control_totals(best.plan.controls);
-  std::printf("cost %.6g  (%s, best start: %s)  Um %.1f  Ua %.1f  %.1f ms\nwrote %s\n", best.cost,
+  std::printf("cost %.6g  (%s%s, best start: %s)  Um %.1f  Ua %.1f  %.1f ms\nwrote %s\n", best.cost,
               std::string(has::to_string(best.termination)).c_str(),
+              outcome.result.budget_exhausted ? "; the time budget ended the search" : "",
               outcome.result.best_start.c_str(), totals.Um, totals.Ua, outcome.result.total_ms,
               out.c_str());
   return 0;
@@ -52,6 +85,11 @@ int main(int argc, char** argv) {
   plan->add_option("--out", plan_out, "Output folder")->required();
   plan->add_flag("--single-start", single_start,
                  "One ILQG solve from zero controls, without the escape from poor optima");
+  double budget_s = 120.0;
+  plan->add_option("--budget", budget_s,
+                   "Wall-clock budget in seconds (default 120): when it ends the search, the best plan "
+                   "found so far is written, and summary.json says so")
+      ->check(CLI::Range(0.001, 86400.0));
 
   std::string certify_scenario, certify_out;
   bool certify_single_start = false;
@@ -102,7 +140,7 @@ int main(int argc, char** argv) {
     return has::studio::run_studio(studio_options);
   }
   try {
-    if (*plan) return plan_command(scenario_path, plan_out, single_start);
+    if (*plan) return plan_command(scenario_path, plan_out, single_start, budget_s);
     if (*certify) {
       has::certify_scenario_file(certify_scenario, certify_out, certify_single_start, std::cout);
       return 0;

@@ -50,6 +50,7 @@ std::string plan_summary_json(const PlanOutcome& outcome) {
       {"converged", is_converged(best.termination)},
       {"termination", std::string(to_string(best.termination))},
       {"solve_ms", outcome.result.total_ms},
+      {"budget_exhausted", outcome.result.budget_exhausted},
       {"Um", totals.Um},
       {"Ua", totals.Ua},
       {"final_state", to_array(best.plan.states.back())},

@@ -34,11 +34,12 @@ std::unique_ptr<DynamicsModel> make_dynamics(const Scenario& scenario, const mjM
                                             scenario.dt);
 }
 
-PlanOutcome run_plan(const Scenario& scenario, const mjModel* m, const EscapeOptions& escape) {
+PlanOutcome run_plan(const Scenario& scenario, const mjModel* m, const EscapeOptions& escape,
+                     const PlanHooks& hooks) {
   PlanOutcome outcome{scenario, planning_parameters(scenario, m), make_problem(scenario, m), {}};
   const std::unique_ptr<DynamicsModel> dynamics = make_dynamics(scenario, m);
   outcome.result = plan_best(*dynamics, outcome.problem, outcome.parameters.slack,
-                             outcome.parameters.slack_width, escape);
+                             outcome.parameters.slack_width, escape, hooks);
   return outcome;
 }
 

@@ -30,6 +30,7 @@ struct PlanOutcome {
 };
 
 // Plans the scenario with plan_best (escape.enabled = false: one start from zero).
-PlanOutcome run_plan(const Scenario& scenario, const mjModel* m, const EscapeOptions& escape = {});
+PlanOutcome run_plan(const Scenario& scenario, const mjModel* m, const EscapeOptions& escape = {},
+                     const PlanHooks& hooks = {});
 
 }  // namespace has

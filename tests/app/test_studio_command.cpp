@@ -3,6 +3,8 @@
 // `reproduce` writes the paper's runs, tables and figures.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -113,6 +115,27 @@ TEST(StudioPlan, SingleStartRunsOneSolveFromZero) {
   EXPECT_EQ(summary["starts"][0]["start"], "zero");
   EXPECT_EQ(summary["best_start"], "zero");
   EXPECT_EQ(read_text(out + "/trajectory.csv"), expected_csv(scenario, true));
+}
+
+// A budget far below one ILQG iteration ends the search at once: the plan written is
+// still a whole, finite plan of the scenario (the best found in time), and the summary
+// and the printed line say that the budget ended it.
+TEST(StudioPlan, AnExhaustedBudgetWritesTheBestPlanSoFarAndSaysSo) {
+  TempFolder tmp;
+  const std::string scenario = kDataDir + "/short_plan.json";
+  const std::string out = tmp / "plan_out";
+  const Exited run = studio("plan " + quoted(scenario) + " --out " + quoted(out) + " --budget 0.001", tmp);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("the time budget ended the search"), std::string::npos) << run.out;
+  const nlohmann::json summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  EXPECT_EQ(summary["budget_exhausted"], true);
+  EXPECT_EQ(summary["converged"], false);
+  ASSERT_TRUE(summary["cost"].is_number());
+  EXPECT_TRUE(std::isfinite(summary["cost"].get<double>()));
+  EXPECT_EQ(lines_of(read_text(out + "/trajectory.csv")).size(), 1u + 50u + 1u);
+  const Exited refused = studio("plan " + quoted(scenario) + " --out " + quoted(out) + " --budget 0", tmp);
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("--budget"), std::string::npos) << refused.err;
 }
 
 TEST(StudioPlan, MujocoBackendPlans) {

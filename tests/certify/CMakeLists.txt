@@ -2,3 +2,9 @@
 # and a tightly converged ILQG (so this test links the engine; the library does not).
 has_add_test(test_certify test_certificate.cpp)
 target_link_libraries(test_certify PRIVATE has_certify has_engine)
+
+# The default plan against the certificate on the paper's twelve runs (issue 8's fixed
+# subset). Minutes of IPOPT: labelled so that sanitizer runs can leave it out.
+has_add_test(test_plan_optimality test_plan_optimality.cpp)
+target_link_libraries(test_plan_optimality PRIVATE has_app)
+set_property(DIRECTORY APPEND PROPERTY TEST_LABELS optimality)
