@@ -15,6 +15,7 @@
 #include "app/planning.h"
 #include "app/record.h"
 #include "app/reproduce.h"
+#include "app/studio/key_bindings.h"
 #include "app/studio/studio_main.h"
 #include "scenario/scenario_json.h"
 
@@ -74,8 +75,14 @@ int main(int argc, char** argv) {
   studio->add_option("--size", studio_size, "Window or frame size, WIDTHxHEIGHT (default 1280x800)");
   studio->add_option("--samples", studio_options.samples, "Multisampling of the window (default 0)")
       ->check(CLI::Range(0, 16));
+  bool print_keys = false;
+  studio->add_flag("--print-keys", print_keys, "Print every key and mouse action as a Markdown table, and exit");
 
   CLI11_PARSE(app, argc, argv);
+  if (*studio && print_keys) {
+    std::fputs(has::studio::bindings_markdown().c_str(), stdout);
+    return 0;
+  }
   if (*studio) {
     if (!studio_size.empty()) {
       int w = 0, h = 0;

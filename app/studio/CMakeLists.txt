@@ -3,14 +3,19 @@
 #                    simulation, the session script, the status dump (no GL; unit-tested
 #                    in-process by tests/studio);
 #   has_studio       the window (GLFW), the headless driver (OSMesa), the MuJoCo view,
-#                    the Dear ImGui panel and plots, screenshots and recording.
+#                    the Dear ImGui panel, status bar and plots, the keys (one list) and
+#                    their input queue, screenshots and recording.
 add_library(has_studio_core STATIC
   comparison.cpp
   live_simulation.cpp
+  numbered_path.cpp
+  parameter_help.cpp
   plan_request.cpp
   session.cpp
   session_script.cpp
-  session_status.cpp)
+  session_status.cpp
+  studio_layout.cpp
+  ui_text.cpp)
 target_include_directories(has_studio_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(has_studio_core PUBLIC has_app has_engine has_sim has_scenario nlohmann_json::nlohmann_json)
 target_compile_features(has_studio_core PUBLIC cxx_std_20)
@@ -21,9 +26,13 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 add_library(has_studio STATIC
   gl_provider.cpp
+  input_queue.cpp
+  key_bindings.cpp
+  key_chord.cpp
   panel.cpp
   plot_widget.cpp
   recorder.cpp
+  status_bar.cpp
   studio_headless.cpp
   studio_host.cpp
   studio_main.cpp

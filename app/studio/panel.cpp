@@ -3,10 +3,14 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "app/studio/numbered_path.h"
+#include "app/studio/parameter_help.h"
+#include "app/studio/ui_text.h"
 #include "engine/trajectory.h"
 
 namespace has::studio {
@@ -14,13 +18,22 @@ namespace {
 
 const char* const kStateNames[kStateDim] = {"theta", "omega", "P1", "P2", "i"};
 const char* const kControlNames[kControlDim] = {"vv1", "vv2", "vm"};
-const ImVec4 kErrorColour(1.0f, 0.42f, 0.38f, 1.0f);
 const ImVec4 kDimColour(0.65f, 0.68f, 0.72f, 1.0f);
 
 std::string fmt(const char* format, double v) {
   char text[64];
   std::snprintf(text, sizeof text, format, v);
   return text;
+}
+
+// Remembers where the last item was drawn, under `name`.
+void note(PanelState& state, const std::string& name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  state.layout[name] = {a.x, a.y, b.x, b.y};
+}
+
+void tooltip(const char* text) {
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
 }
 
 // A logarithmic slider for a weight; ImGui's logarithmic sliders include 0 in the range.
@@ -60,6 +73,17 @@ bool radio(const char* label, Enum* value, Enum option) {
   return true;
 }
 
+std::optional<double> parse_number(const std::string& text) {
+  const auto begin = text.find_first_not_of(' '), end = text.find_last_not_of(' ');
+  if (begin == std::string::npos) return std::nullopt;
+  double v = 0.0;
+  const char* first = text.data() + begin;
+  const char* last = text.data() + end + 1;
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  if (ec != std::errc() || ptr != last) return std::nullopt;
+  return v;
+}
+
 }  // namespace
 
 PanelRequests StudioPanel::draw(StudioSession& session, PanelState& state, ImVec2 pos, ImVec2 size) {
@@ -68,23 +92,27 @@ PanelRequests StudioPanel::draw(StudioSession& session, PanelState& state, ImVec
     base_ = read_plant_parameters(session.model());
     base_generation_ = session.model_generation();
   }
+  state.layout.clear();
   ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
   ImGui::SetNextWindowSize(size, ImGuiCond_Always);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoTitleBar;
   if (!ImGui::Begin("Hybrid Actuator Studio", nullptr, flags)) {
     ImGui::End();
     return requests;
   }
+  const ImVec2 window_min = ImGui::GetWindowPos();
+  state.layout["panel"] = {window_min.x, window_min.y, window_min.x + ImGui::GetWindowWidth(),
+                           window_min.y + ImGui::GetWindowHeight()};
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-  status(session, state);
   plan_section(session, state);
   run_section(session, state);  // applies its own edits
   Scenario next = session.settings();
-  task_section(state, next);
+  task_section(session, state, next);
   cost_section(state, next);
   plant_section(session, state, next);
-  disturbance_section(state, next);
+  disturbance_section(session, state, next);
   // One apply per frame for every edit above: refused edits show as the error and
   // leave the settings as they were.
   if (!same_scenario(next, session.settings())) session.apply(next);
@@ -100,66 +128,102 @@ bool StudioPanel::header(PanelState& state, const char* name, const char* label,
     ImGui::SetNextItemOpen(it->second, ImGuiCond_Always);
     state.open_sections.erase(it);
   }
-  return ImGui::CollapsingHeader(label, default_open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+  const bool open = ImGui::CollapsingHeader(label, default_open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+  note(state, std::string("section ") + name);
+  return open;
 }
 
-void StudioPanel::status(StudioSession& session, PanelState& state) {
-  ImGui::TextColored(kDimColour, "%s", session.model_path().c_str());
-  ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - 70.0f);
-  if (state.offscreen) ImGui::TextColored(kDimColour, "offscreen");
-  else ImGui::Text("%5.1f fps", state.fps);
-  if (!session.error().empty()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(kErrorColour, "%s", session.error().c_str());
-    ImGui::PopTextWrapPos();
-    if (ImGui::SmallButton("dismiss")) session.clear_error();
-  } else if (!session.message().empty()) {
-    ImGui::TextColored(kDimColour, "%s", session.message().c_str());
+bool StudioPanel::number_field(StudioSession& session, PanelState& state, const std::string& label,
+                               double* value, const char* format) {
+  const std::string name = label.substr(0, label.find("##"));
+  auto [it, fresh] = drafts_.try_emplace(label, fmt(format, *value));
+  std::string& draft = it->second;
+  ImGui::InputText(label.c_str(), &draft, ImGuiInputTextFlags_CharsScientific);
+  note(state, name);
+  bool applied = false;
+  // Enter and a click elsewhere both end the edit (Esc has restored the text by then):
+  // the typed value applies then, not at every keystroke, and is never dropped.
+  if (ImGui::IsItemDeactivated()) {
+    const std::optional<double> typed = parse_number(draft);
+    if (!typed || !std::isfinite(*typed)) {
+      session.set_error("\"" + draft + "\" is not a number: " + name + " stays " + fmt(format, *value));
+    } else if (*typed != *value) {
+      *value = *typed;
+      applied = true;
+    }
   }
-  if (!state.recording_text.empty()) ImGui::TextColored(kErrorColour, "%s", state.recording_text.c_str());
+  // Outside an edit the field shows the value (which may change by other means).
+  if (!ImGui::IsItemActive()) draft = fmt(format, *value);
+  return applied;
 }
 
 void StudioPanel::plan_section(StudioSession& session, PanelState& state) {
   if (!header(state, "plan", "Plan", true)) return;
   if (ImGui::Button("Re-plan (R)")) session.replan();
+  note(state, "Re-plan");
   PlannerOptions o = session.planner_options();
   bool changed = false;
   ImGui::SameLine();
   changed |= ImGui::Checkbox("auto", &o.auto_replan);
+  tooltip("re-plan whenever a setting the planner reads changes");
   ImGui::SameLine();
   changed |= ImGui::Checkbox("escape optima", &o.escape);
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("plan_best: continuation of the slack flag and several starts;\noff: one ILQG solve from zero controls");
+  tooltip("on: continuation of the slack flag and several starts, the cheapest kept;\n"
+          "off: one ILQG solve from zero controls");
   changed |= ImGui::SliderInt("ILQG iterations", &o.max_iterations, 1, 1000, "%d", ImGuiSliderFlags_Logarithmic);
   if (changed) session.set_planner_options(o);
 
-  const char* status = session.plan_pending() ? "planning..." : session.plan_stale() ? "settings changed: re-plan" : "ready";
-  ImGui::Text("planner: %s", status);
-  if (const auto plan = session.plan()) {
+  // Always the same lines, so nothing below moves when the first plan arrives.
+  const auto plan = session.plan();
+  if (plan) {
     const IlqgResult& best = plan->result.best;
     const ControlTotals totals = control_totals(best.plan.controls);
     ImGui::Text("plan #%llu  %s  cost %.4g", static_cast<unsigned long long>(plan->request_id),
                 std::string(to_string(plan->request.problem.actuators)).c_str(), best.cost);
-    ImGui::Text("%d iterations, %s", best.iterations, std::string(to_string(best.termination)).c_str());
-    ImGui::Text("solve %.1f ms, %.1f ms with all %zu starts", best.solve_ms, plan->result.total_ms,
-                plan->result.starts.size());
-    ImGui::Text("best start: %s", plan->result.best_start.c_str());
+    ImGui::Text("%s in %.1f ms", count_text(best.iterations, "ILQG iteration").c_str(), best.solve_ms);
+    ImGui::TextUnformatted(termination_text(best.termination).c_str());
+    note(state, "termination");
+    ImGui::Text("%s", best_start_text(plan->result.best_start, plan->result.starts.size(), plan->result.total_ms).c_str());
     ImGui::Text("Table III:  Um = %.1f   Ua = %.1f", totals.Um, totals.Ua);
+  } else {
+    for (const char* line : {"no plan yet", "", "", "", ""}) ImGui::TextColored(kDimColour, "%s", line);
   }
-  if (ImGui::Button("Overlay the three actuator sets")) session.compare();
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("motor, pneumatic and hybrid plans for this start,\nsolved in the background, drawn in the phase plane");
+  // LIVE PLANNER TELEMETRY: the cost per iteration of the solve in progress, its timing
+  // breakdown and a Cancel button go here (engine/PlannerThread's anytime publication).
+  bool overlay = session.overlay_sets;
+  if (ImGui::Checkbox("overlay the three actuator sets", &overlay)) session.set_overlay_sets(overlay);
+  note(state, "Overlay");
+  tooltip("motor, pneumatic and hybrid plans for this start, solved in the\n"
+          "background and drawn dashed in the phase plane; while on they are\n"
+          "planned again after every change of the task");
   const Comparison& c = session.comparison();
-  if (c.requested()) {
+  if (ImGui::BeginTable("comparison", 4, ImGuiTableFlags_SizingStretchProp)) {
+    ImGui::TableSetupColumn("set");
+    ImGui::TableSetupColumn("cost");
+    ImGui::TableSetupColumn("Um");
+    ImGui::TableSetupColumn("Ua");
+    ImGui::TableHeadersRow();
     for (int i = 0; i < 3; ++i) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(std::string(to_string(Comparison::kSets[i])).c_str());
       const auto p = c.plan(i);
-      const std::string set(to_string(Comparison::kSets[i]));
+      const char* empty = c.requested() ? "planning..." : "-";
+      ImGui::TableNextColumn();
       if (!p) {
-        ImGui::TextColored(kDimColour, "  %-9s planning...", set.c_str());
+        ImGui::TextColored(kDimColour, "%s", empty);
+        ImGui::TableNextColumn();
+        ImGui::TableNextColumn();
         continue;
       }
       const ControlTotals t = control_totals(p->result.best.plan.controls);
-      ImGui::Text("  %-9s cost %-8.3g Um %6.1f  Ua %5.1f", set.c_str(), p->result.best.cost, t.Um, t.Ua);
+      ImGui::Text("%.3g", p->result.best.cost);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.1f", t.Um);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.1f", t.Ua);
     }
+    ImGui::EndTable();
   }
 }
 
@@ -172,40 +236,44 @@ void StudioPanel::run_section(StudioSession& session, PanelState& state) {
   radio("feedback", &mode, RunMode::kFeedback);
   ImGui::SameLine();
   radio("MPC", &mode, RunMode::kMpc);
-  if (mode == RunMode::kMpc) {
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(70.0f);
-    ImGui::SliderInt("steps##every", &next.run.replan_every, 1, 50);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("MPC re-plans every this many control steps");
-  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(std::max(40.0f, ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("steps").x -
+                                              ImGui::GetStyle().ItemInnerSpacing.x));
+  // Always there (it takes no line of its own): greyed out unless the mode is MPC.
+  ImGui::BeginDisabled(mode != RunMode::kMpc);
+  ImGui::SliderInt("steps##every", &next.run.replan_every, 1, 50);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("MPC re-plans every this many control steps");
   if (ImGui::Button(session.paused ? "Resume (space)" : "Pause (space)")) session.paused = !session.paused;
+  note(state, "Pause");
   ImGui::SameLine();
   if (ImGui::Button("Reset (bksp)")) session.reset();
+  note(state, "Reset");
   ImGui::SameLine();
   if (ImGui::Button("Step (->)")) session.step_once();
+  note(state, "Step");
   ImGui::SameLine();
   ImGui::Checkbox("loop", &session.loop);
-  const double lo = 0.05, hi = 4.0;
-  ImGui::SliderScalar("speed (+/-)", ImGuiDataType_Double, &session.speed, &lo, &hi, "%.2fx",
-                      ImGuiSliderFlags_Logarithmic);
+  const double lo = kMinSpeed, hi = kMaxSpeed;
+  ImGui::SliderScalar("speed (+/-)", ImGuiDataType_Double, &session.speed, &lo, &hi, "%.3gx",
+                      ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+  note(state, "speed");
   const double dlo = 0.1, dhi = 30.0;
   ImGui::SliderScalar("trial length [s]", ImGuiDataType_Double, &next.run.duration_s, &dlo, &dhi, "%.2f",
                       ImGuiSliderFlags_Logarithmic);
   const LiveSimulation& sim = session.sim();
   if (sim.started()) {
     const State x = sim.state();
-    ImGui::Text("t = %.2f s   theta %.3f   omega %.3f", sim.time(), x[kTheta], x[kOmega]);
-    if (sim.setup().mode == RunMode::kMpc) {
-      const MpcStats& m = sim.mpc_stats();
-      ImGui::Text("MPC: %d re-plans, solve %.1f ms mean, %.1f max", m.replans, m.mean_solve_ms, m.max_solve_ms);
-    }
+    ImGui::Text("t = %.2f s   theta %.3f rad   omega %.3f rad/s", sim.time(), x[kTheta], x[kOmega]);
+  } else {
+    ImGui::TextColored(kDimColour, "t = -   (waiting for the first plan)");
   }
   ImGui::TextColored(kDimColour, "%s", state.selected.empty() ? "double-click the link, Ctrl+drag to push it"
-                                                             : ("selected: " + state.selected + " (Ctrl+drag to push)").c_str());
+                                                             : ("selected: " + state.selected + " (Ctrl+drag to push, Esc to clear)").c_str());
   if (!same_scenario(next, session.settings())) session.apply(next);
 }
 
-void StudioPanel::task_section(PanelState& state, Scenario& next) {
+void StudioPanel::task_section(StudioSession& session, PanelState& state, Scenario& next) {
   if (!header(state, "task", "Task", true)) return;
   ImGui::Text("actuators");
   ImGui::SameLine();
@@ -231,17 +299,24 @@ void StudioPanel::task_section(PanelState& state, Scenario& next) {
   ImGui::Text("target x_des");
   vector_drags("x_des", &next.x_des, kStateNames, 0.01f);
 
+  // A whole number of steps, as the scenario requires: the label says how many, and a
+  // typed value that is not a multiple of dt is rounded with a message saying so.
+  const int steps = static_cast<int>(std::lround(next.horizon_s / next.dt));
+  const std::string label = "horizon [s], " + count_text(steps, "step") + "###horizon";
   const double hlo = next.dt, hhi = 5.0;
   double horizon = next.horizon_s;
-  if (ImGui::SliderScalar("horizon [s]", ImGuiDataType_Double, &horizon, &hlo, &hhi, "%.2f")) {
-    // A whole number of steps, as the scenario requires.
-    next.horizon_s = std::max(1.0, std::round(horizon / next.dt)) * next.dt;
+  if (ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &horizon, &hlo, &hhi, "%.3f")) {
+    const double rounded = rounded_horizon(horizon, next.dt);
+    if (std::abs(rounded - horizon) > 1e-9 * std::max(1.0, horizon) && ImGui::GetIO().WantTextInput)
+      session.set_message(horizon_rounding_text(horizon, rounded, next.dt));
+    next.horizon_s = rounded;
   }
+  note(state, "horizon");
   const double dts[] = {0.001, 0.002, 0.005, 0.01, 0.02};
   if (ImGui::BeginCombo("dt [s]", fmt("%g", next.dt).c_str())) {
     for (double dt : dts) {
       if (ImGui::Selectable(fmt("%g", dt).c_str(), dt == next.dt)) {
-        next.horizon_s = std::max(1.0, std::round(next.horizon_s / dt)) * dt;
+        next.horizon_s = rounded_horizon(next.horizon_s, dt);
         next.dt = dt;
       }
     }
@@ -257,12 +332,12 @@ void StudioPanel::task_section(PanelState& state, Scenario& next) {
   if (radio("analytic", &next.backend, Backend::kAnalytic)) next.scheme = DiscreteScheme::kExplicitEuler;
   ImGui::SameLine();
   if (radio("mujoco", &next.backend, Backend::kMujoco)) next.scheme = DiscreteScheme::kMujocoEuler;
-  if (next.backend == Backend::kAnalytic) {
-    ImGui::SameLine();
-    bool mujoco_scheme = next.scheme == DiscreteScheme::kMujocoEuler;
-    if (ImGui::Checkbox("MuJoCo's Euler", &mujoco_scheme))
-      next.scheme = mujoco_scheme ? DiscreteScheme::kMujocoEuler : DiscreteScheme::kExplicitEuler;
-  }
+  ImGui::SameLine();
+  bool mujoco_scheme = next.scheme == DiscreteScheme::kMujocoEuler;
+  ImGui::BeginDisabled(next.backend != Backend::kAnalytic);
+  if (ImGui::Checkbox("MuJoCo's Euler", &mujoco_scheme))
+    next.scheme = mujoco_scheme ? DiscreteScheme::kMujocoEuler : DiscreteScheme::kExplicitEuler;
+  ImGui::EndDisabled();
 }
 
 void StudioPanel::cost_section(PanelState& state, Scenario& next) {
@@ -270,13 +345,17 @@ void StudioPanel::cost_section(PanelState& state, Scenario& next) {
   ImGui::TextColored(kDimColour, "terminal Wx (log scale; Ctrl+click to type)");
   for (int k = 0; k < kStateDim; ++k) {
     ImGui::PushID(k);
-    weight_slider(("Wx " + std::string(kStateNames[k])).c_str(), &next.Wx[k], 1e4);
+    const std::string name = "Wx " + std::string(kStateNames[k]);
+    weight_slider(name.c_str(), &next.Wx[k], 1e4);
+    note(state, name);
     ImGui::PopID();
   }
   ImGui::TextColored(kDimColour, "control Wu, order vv1 vv2 vm");
   for (int k = 0; k < kControlDim; ++k) {
     ImGui::PushID(10 + k);
-    weight_slider(("Wu " + std::string(kControlNames[k])).c_str(), &next.Wu[k], 1e2);
+    const std::string name = "Wu " + std::string(kControlNames[k]);
+    weight_slider(name.c_str(), &next.Wu[k], 1e2);
+    note(state, name);
     ImGui::PopID();
   }
 }
@@ -285,8 +364,8 @@ void StudioPanel::plant_section(StudioSession& session, PanelState& state, Scena
   if (!header(state, "plant", "Plant (Table I)", false)) return;
   PlannerOptions o = session.planner_options();
   if (ImGui::Checkbox("the planner knows the edits", &o.plan_with_plant)) session.set_planner_options(o);
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("off: the simulated plant differs from the planner's model\n(a model mismatch, as `record` runs it)");
+  tooltip("off: the simulated plant differs from the planner's model\n(a model mismatch, as `record` runs it)");
+  ImGui::TextColored(kDimColour, "applied on Enter or when the field loses focus");
   PlantParameters shown = simulated_plant(base_, next.run);
   for (std::string_view name : parameter_names()) {
     const std::string key(name);
@@ -296,10 +375,13 @@ void StudioPanel::plant_section(StudioSession& session, PanelState& state, Scena
     const bool overridden = *value != *parameter_by_name(base_, name) ||
                             std::any_of(next.run.plant.begin(), next.run.plant.end(),
                                         [&](const auto& e) { return e.first == key; });
-    if (ImGui::InputDouble(key.c_str(), &edited, 0.0, 0.0, "%.6g", ImGuiInputTextFlags_EnterReturnsTrue)) {
+    if (number_field(session, state, "plant " + key + "##field", &edited, "%.6g")) {
       std::erase_if(next.run.plant, [&](const auto& e) { return e.first == key; });
       if (edited != *parameter_by_name(base_, name)) next.run.plant.emplace_back(key, edited);
     }
+    if (const ParameterHelp* help = parameter_help(name); help && ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s [%s]\n%s", key.c_str(), std::string(help->unit).c_str(),
+                        std::string(help->description).c_str());
     if (overridden) {
       ImGui::SameLine();
       if (ImGui::SmallButton("reset")) std::erase_if(next.run.plant, [&](const auto& e) { return e.first == key; });
@@ -308,7 +390,7 @@ void StudioPanel::plant_section(StudioSession& session, PanelState& state, Scena
   }
 }
 
-void StudioPanel::disturbance_section(PanelState& state, Scenario& next) {
+void StudioPanel::disturbance_section(StudioSession& session, PanelState& state, Scenario& next) {
   if (!header(state, "disturbance", "Disturbance", false)) return;
   Disturbance& d = next.run.disturbance;
   radio("none", &d.kind, Disturbance::Kind::kNone);
@@ -316,33 +398,46 @@ void StudioPanel::disturbance_section(PanelState& state, Scenario& next) {
   radio("impulse", &d.kind, Disturbance::Kind::kImpulse);
   ImGui::SameLine();
   radio("step", &d.kind, Disturbance::Kind::kStep);
-  ImGui::InputDouble("at [s]", &d.time_s, 0.1, 0.5, "%.3f", ImGuiInputTextFlags_EnterReturnsTrue);
-  ImGui::InputDouble("torque [N m]", &d.torque, 0.5, 2.0, "%.3f", ImGuiInputTextFlags_EnterReturnsTrue);
-  if (d.kind == Disturbance::Kind::kImpulse)
-    ImGui::InputDouble("length [s]", &d.duration_s, 0.01, 0.1, "%.3f", ImGuiInputTextFlags_EnterReturnsTrue);
+  number_field(session, state, "at [s]", &d.time_s, "%.3f");
+  number_field(session, state, "torque [N m]", &d.torque, "%.3f");
+  ImGui::BeginDisabled(d.kind != Disturbance::Kind::kImpulse);
+  number_field(session, state, "length [s]", &d.duration_s, "%.3f");
+  ImGui::EndDisabled();
 }
 
 void StudioPanel::files_section(StudioSession& session, PanelState& state, PanelRequests& requests) {
   if (!header(state, "files", "Files", false)) return;
+  const float button_w = ImGui::CalcTextSize("Screenshot").x + 2.0f * ImGui::GetStyle().FramePadding.x;
   ImGui::InputText("##settings", &state.settings_path);
+  note(state, "settings path");
   ImGui::SameLine();
   if (ImGui::Button("Save")) session.save_settings(state.settings_path);
+  note(state, "Save");
   ImGui::SameLine();
   if (ImGui::Button("Load")) session.load_settings(state.settings_path);
+  note(state, "Load");
   ImGui::InputText("##mjcf", &state.model_path);
+  note(state, "model path");
   ImGui::SameLine();
   if (ImGui::Button("Open MJCF")) session.open_model(state.model_path);
-  ImGui::TextColored(kDimColour, "or drop an .xml (model) or .json (settings) on the window");
+  note(state, "Open MJCF");
+  ImGui::TextColored(kDimColour, "or drop an .xml or .json file on the window");
   ImGui::InputText("##png", &state.screenshot_path);
+  note(state, "screenshot path");
+  tooltip("each screenshot is numbered: studio-0001.png, studio-0002.png, ...");
   ImGui::SameLine();
-  if (ImGui::Button("Screenshot")) requests.screenshot = state.screenshot_path;
+  if (ImGui::Button("Screenshot", ImVec2(button_w, 0))) requests.screenshot = next_numbered_path(state.screenshot_path);
+  note(state, "Screenshot");
   ImGui::InputText("##mp4", &state.video_path);
+  note(state, "video path");
+  tooltip("each video is numbered: studio-0001.mp4, ...");
   ImGui::SameLine();
-  if (!state.recording) {
-    if (ImGui::Button("Record")) requests.record_start = state.video_path;
-  } else if (ImGui::Button("Stop")) {
-    requests.record_stop = true;
+  // Record and Stop share one place and one size: the second click stops.
+  if (ImGui::Button(state.recording ? "Stop###record" : "Record###record", ImVec2(button_w, 0))) {
+    if (state.recording) requests.record_stop = true;
+    else requests.record_start = next_numbered_path(state.video_path);
   }
+  note(state, "Record");
 }
 
 void StudioPanel::view_section(PanelState& state) {
@@ -355,12 +450,9 @@ void StudioPanel::view_section(PanelState& state) {
   ImGui::SameLine();
   ImGui::Checkbox("plots", &state.show_plots);
   if (ImGui::Button("Reset camera")) state.reset_camera = true;
-  ImGui::TextColored(kDimColour,
-                     "left drag rotate, right drag pan, scroll zoom,\n"
-                     "double-click select, Ctrl+left/right drag: push\n"
-                     "(torque / force) the selected link;\n"
-                     "space pause, backspace reset, right arrow step,\n"
-                     "R re-plan, +/- speed, F12 screenshot");
+  ImGui::SameLine();
+  if (ImGui::Button("Keys and mouse (F1)")) state.show_help = !state.show_help;
+  note(state, "help");
 }
 
 }  // namespace has::studio

@@ -31,6 +31,18 @@ Range fit(const std::vector<PlotSeries>& series, bool x_axis, const std::vector<
   return {lo - pad, hi + pad};
 }
 
+Range widened(Range r, const PlotAxes& axes) {
+  if (axes.y_include) {
+    r.lo = std::min(r.lo, axes.y_include->first);
+    r.hi = std::max(r.hi, axes.y_include->second);
+  }
+  if (r.hi - r.lo < axes.y_min_span) {
+    const double mid = 0.5 * (r.lo + r.hi);
+    r = {mid - 0.5 * axes.y_min_span, mid + 0.5 * axes.y_min_span};
+  }
+  return r;
+}
+
 // A "nice" tick spacing (1, 2 or 5 times a power of ten) giving about `count` ticks.
 double tick_step(const Range& r, int count) {
   const double raw = (r.hi - r.lo) / std::max(1, count);
@@ -40,7 +52,35 @@ double tick_step(const Range& r, int count) {
   return 10.0 * power;
 }
 
+// Along the polyline, 6 px drawn, 4 px left out.
+void draw_dashed(ImDrawList* dl, const std::vector<ImVec2>& points, ImU32 colour, float thickness) {
+  constexpr float kOn = 6.0f, kPeriod = 10.0f;
+  float phase = 0.0f;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const ImVec2 a = points[i - 1], b = points[i];
+    const float length = std::hypot(b.x - a.x, b.y - a.y);
+    for (float at = 0.0f; at < length;) {
+      const float in_period = std::fmod(phase + at, kPeriod);
+      const float step = std::min(length - at, in_period < kOn ? kOn - in_period : kPeriod - in_period);
+      if (in_period < kOn) {
+        const float t0 = at / length, t1 = (at + step) / length;
+        dl->AddLine(ImVec2(a.x + (b.x - a.x) * t0, a.y + (b.y - a.y) * t0),
+                    ImVec2(a.x + (b.x - a.x) * t1, a.y + (b.y - a.y) * t1), colour, thickness);
+      }
+      at += std::max(step, 1e-3f);
+    }
+    phase = std::fmod(phase + length, kPeriod);
+  }
+}
+
 }  // namespace
+
+std::pair<double, double> fitted_y_range(const PlotAxes& axes, const std::vector<PlotSeries>& series,
+                                         const std::vector<PlotMarker>& markers) {
+  if (axes.y_range) return *axes.y_range;
+  const Range r = widened(fit(series, false, markers), axes);
+  return {r.lo, r.hi};
+}
 
 void plot(const char* id, ImVec2 size, const PlotAxes& axes, const std::vector<PlotSeries>& series,
           const std::vector<PlotMarker>& markers) {
@@ -58,12 +98,16 @@ void plot(const char* id, ImVec2 size, const PlotAxes& axes, const std::vector<P
   const ImVec2 a1(p1.x - 6.0f, p1.y - font - 4.0f);
   if (a1.x - a0.x < 10.0f || a1.y - a0.y < 10.0f) return;
   const Range rx = axes.x_range ? Range{axes.x_range->first, axes.x_range->second} : fit(series, true, markers);
-  const Range ry = axes.y_range ? Range{axes.y_range->first, axes.y_range->second} : fit(series, false, markers);
+  const auto [y_lo, y_hi] = fitted_y_range(axes, series, markers);
+  const Range ry{y_lo, y_hi};
   const auto sx = [&](double x) { return a0.x + static_cast<float>((x - rx.lo) / (rx.hi - rx.lo)) * (a1.x - a0.x); };
   const auto sy = [&](double y) { return a1.y - static_cast<float>((y - ry.lo) / (ry.hi - ry.lo)) * (a1.y - a0.y); };
 
   char label[32];
-  const double ystep = tick_step(ry, 3), xstep = tick_step(rx, 5);
+  // As many ticks as their labels have room for: a label is up to ~5 characters wide.
+  const int x_ticks = std::clamp(static_cast<int>((a1.x - a0.x) / (3.5f * font)), 2, 6);
+  const int y_ticks = std::clamp(static_cast<int>((a1.y - a0.y) / (2.2f * font)), 1, 4);
+  const double ystep = tick_step(ry, y_ticks), xstep = tick_step(rx, x_ticks);
   for (double v = std::ceil(ry.lo / ystep) * ystep; v <= ry.hi; v += ystep) {
     const float y = sy(v);
     dl->AddLine(ImVec2(a0.x, y), ImVec2(a1.x, y), grid);
@@ -78,6 +122,11 @@ void plot(const char* id, ImVec2 size, const PlotAxes& axes, const std::vector<P
   }
   dl->AddRect(a0, a1, IM_COL32(140, 140, 150, 160));
   dl->AddText(ImVec2(a0.x + 2.0f, p0.y + 2.0f), text, axes.title.c_str());
+  if (!axes.x_label.empty()) {
+    const ImVec2 size = ImGui::CalcTextSize(axes.x_label.c_str());
+    // Inside the plot area, bottom right, clear of the tick labels and the title.
+    dl->AddText(ImVec2(a1.x - size.x - 3.0f, a1.y - size.y - 2.0f), IM_COL32(170, 175, 185, 220), axes.x_label.c_str());
+  }
 
   dl->PushClipRect(a0, a1, true);
   std::vector<ImVec2> points;
@@ -90,8 +139,9 @@ void plot(const char* id, ImVec2 size, const PlotAxes& axes, const std::vector<P
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) points.emplace_back(sx(s.x[i]), sy(s.y[i]));
     if (n > 0 && (n - 1) % stride != 0 && std::isfinite(s.x[n - 1]) && std::isfinite(s.y[n - 1]))
       points.emplace_back(sx(s.x[n - 1]), sy(s.y[n - 1]));
-    if (points.size() >= 2)
+    if (points.size() >= 2 && !s.dashed)
       dl->AddPolyline(points.data(), static_cast<int>(points.size()), s.colour, 0, s.thickness);
+    if (s.dashed) draw_dashed(dl, points, s.colour, s.thickness);
   }
   for (const PlotMarker& m : markers) dl->AddCircleFilled(ImVec2(sx(m.x), sy(m.y)), m.radius, m.colour);
   if (axes.cursor_x) {

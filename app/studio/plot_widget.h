@@ -17,6 +17,7 @@ struct PlotSeries {
   std::vector<double> x, y;
   ImU32 colour = IM_COL32(255, 255, 255, 255);
   float thickness = 1.5f;
+  bool dashed = false;  // drawn in dashes of about 6 px (the three-set overlay)
 };
 
 struct PlotMarker {
@@ -27,9 +28,20 @@ struct PlotMarker {
 
 struct PlotAxes {
   std::string title;
+  std::string x_label;                                         // e.g. "t [s]", at the right end
   std::optional<std::pair<double, double>> x_range, y_range;  // nullopt: fit the data
+  // When fitting y: the axis always covers y_include (a signal's physical range, e.g. a
+  // valve's [0, 1]) and spans at least y_min_span around the data, so numerical noise
+  // of 1e-9 is drawn as the flat line it is, not magnified to the plot's height.
+  std::optional<std::pair<double, double>> y_include;
+  double y_min_span = 0.0;
   std::optional<double> cursor_x;                              // a vertical line (now)
 };
+
+// The y range plot() draws for these series and axes (the data's extent with a margin,
+// widened to y_include and y_min_span; never empty).
+std::pair<double, double> fitted_y_range(const PlotAxes& axes, const std::vector<PlotSeries>& series,
+                                         const std::vector<PlotMarker>& markers = {});
 
 // Reserves `size` at the cursor and draws the plot there.
 void plot(const char* id, ImVec2 size, const PlotAxes& axes, const std::vector<PlotSeries>& series,

@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/studio/session.h"
+
 namespace has::studio {
 
 void StudioRecorder::start(const std::string& path, int width, int height, double fps) {
   width_ = std::max(2, width - width % 2);  // H.264 in yuv420p needs even sizes
   height_ = std::max(2, height - height % 2);
   writer_ = std::make_unique<VideoWriter>(path, width_, height_, fps);
-  path_ = path;
+  path_ = absolute_path(path);
   fps_ = fps;
   first_ = true;
   elapsed_ = 0.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <filesystem>
 #include <thread>
 
 #include "app/planning.h"
@@ -33,6 +34,14 @@ bool same_plant(const RunSettings& a, const RunSettings& b) {
 }
 
 }  // namespace
+
+std::string absolute_path(const std::string& path) {
+  std::error_code ignored;
+  const std::filesystem::path full = std::filesystem::absolute(path, ignored);
+  return full.empty() ? path : full.lexically_normal().string();
+}
+
+void StudioSession::set_speed(double v) { speed = std::clamp(v, kMinSpeed, kMaxSpeed); }
 
 StudioSession::StudioSession(const Scenario& initial)
     : settings_(initial), base_(load_scenario_model(initial)), sim_(&mpc_planner_) {
@@ -99,7 +108,7 @@ bool StudioSession::load_settings(const std::string& path) {
     error_ = std::string("settings not loaded: ") + e.what();
     return false;
   }
-  message_ = "loaded settings " + path;
+  message_ = "loaded settings " + absolute_path(path);
   return true;
 }
 
@@ -110,7 +119,7 @@ bool StudioSession::save_settings(const std::string& path) {
     error_ = std::string("settings not saved: ") + e.what();
     return false;
   }
-  message_ = "saved settings " + path;
+  message_ = "saved settings " + absolute_path(path);
   return true;
 }
 
@@ -125,7 +134,7 @@ bool StudioSession::open_model(const std::string& path) {
   Scenario next = settings_;
   next.model = path;
   if (!apply_with_model(next, std::move(loaded))) return false;
-  message_ = "opened model " + path;
+  message_ = "opened model " + absolute_path(path);
   return true;
 }
 
@@ -169,6 +178,12 @@ void StudioSession::compare() {
   comparison_.start(settings_, planner.get(), options_);
 }
 
+void StudioSession::set_overlay_sets(bool on) {
+  overlay_sets = on;
+  if (on && !comparison_.requested()) compare();
+  if (!on) comparison_.clear();
+}
+
 void StudioSession::start_trial() {
   try {
     sim_.start(trial_setup(settings_.run, plant_.get(), adopted_));
@@ -179,6 +194,7 @@ void StudioSession::start_trial() {
 
 void StudioSession::poll() {
   if (plan_dirty_ && options_.auto_replan) replan();
+  if (overlay_sets && !comparison_.requested()) compare();
   if (compare_continuously && (!comparison_.requested() || comparison_.complete())) {
     if (comparison_.complete()) ++comparison_rounds_;
     compare();

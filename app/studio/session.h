@@ -27,6 +27,13 @@
 
 namespace has::studio {
 
+// The simulation speed's range (simulated seconds per wall second): the speed slider,
+// the +/- keys and the script's `speed` all keep to it.
+inline constexpr double kMinSpeed = 1.0 / 32.0, kMaxSpeed = 8.0;
+
+// `path` made absolute (the messages name the file written or read in full).
+std::string absolute_path(const std::string& path);
+
 class StudioSession {
  public:
   // Loads the settings' model (throws ModelError if it cannot: there is nothing to show
@@ -69,6 +76,10 @@ class StudioSession {
   Comparison& comparison() { return comparison_; }
   const Comparison& comparison() const { return comparison_; }
   void compare();  // the three actuator sets for the current start
+  // The overlay of the three sets: on, they are planned now and again after every
+  // change that clears them (a new task), so the overlay never goes stale; off clears it.
+  bool overlay_sets = false;
+  void set_overlay_sets(bool on);
   // Re-post the comparison whenever it completes (keeps three planner threads busy: the
   // load under which the render loop's frame rate is measured); counts the rounds.
   bool compare_continuously = false;
@@ -90,6 +101,9 @@ class StudioSession {
   bool paused = false;
   bool loop = true;
   double speed = 1.0;                  // simulated seconds per wall second
+  void set_speed(double v);            // clamped to [kMinSpeed, kMaxSpeed]
+  void faster() { set_speed(speed * 2.0); }
+  void slower() { set_speed(speed / 2.0); }
 
   // --- messages -------------------------------------------------------------------
   const std::string& error() const { return error_; }

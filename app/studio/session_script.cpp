@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -28,7 +29,8 @@ const std::map<std::string, Arity>& commands() {
       {"pause", {0, 0}},   {"resume", {0, 0}},   {"reset", {0, 0}},   {"step", {0, 1}},
       {"speed", {1, 1}},   {"loop", {1, 1}},     {"camera", {3, 3}},  {"show", {2, 2}},
       {"screenshot", {1, 1}}, {"record", {1, 1}}, {"save", {1, 1}},   {"load", {1, 1}},
-      {"model", {1, 1}},   {"status", {1, 1}},   {"quit", {0, 0}}};
+      {"model", {1, 1}},   {"status", {1, 1}},   {"quit", {0, 0}},    {"click", {1, 100}},
+      {"key", {1, 1}},     {"type", {1, 1000}}};
   return table;
 }
 
@@ -50,6 +52,12 @@ std::optional<bool> on_off(const std::string& word) {
   if (word == "on") return true;
   if (word == "off") return false;
   return std::nullopt;
+}
+
+std::string speed_range_text() {
+  char text[64];
+  std::snprintf(text, sizeof text, "[%g, %g]", kMinSpeed, kMaxSpeed);
+  return text;
 }
 
 std::string rest_of(const ScriptCommand& c, std::size_t from) {
@@ -205,7 +213,9 @@ void ScriptRunner::begin(const ScriptCommand& c, StudioSession& s, ScriptHost& h
     if (c.words.size() == 1) s.compare();
     else if (arg(1) == "loop") s.compare_continuously = true;
     else if (arg(1) == "stop") s.compare_continuously = false;
-    else fail(c, "expected nothing (plan once and wait), loop or stop");
+    else if (arg(1) == "on") s.set_overlay_sets(true);
+    else if (arg(1) == "off") s.set_overlay_sets(false);
+    else fail(c, "expected nothing (plan once and wait), loop, stop, on or off");
   } else if (cmd == "run") {
     const double seconds = num(1);
     if (seconds < 0) fail(c, "the time must be >= 0");
@@ -231,7 +241,8 @@ void ScriptRunner::begin(const ScriptCommand& c, StudioSession& s, ScriptHost& h
     steps_left_ = static_cast<long>(n);
   } else if (cmd == "speed") {
     const double v = num(1);
-    if (!(v > 0.0) || v > 100.0) fail(c, "the speed must be in (0, 100]");
+    if (!(v >= kMinSpeed && v <= kMaxSpeed))
+      fail(c, "the speed must be within " + speed_range_text());
     s.speed = v;
   } else if (cmd == "loop") {
     const auto flag = on_off(arg(1));
@@ -243,6 +254,19 @@ void ScriptRunner::begin(const ScriptCommand& c, StudioSession& s, ScriptHost& h
     const auto flag = on_off(arg(2));
     if (!flag) fail(c, "expected on or off");
     if (!host.show(arg(1), *flag)) fail(c, "unknown view element \"" + arg(1) + "\"");
+  } else if (cmd == "click") {
+    const auto x = number(arg(1));
+    if (x && c.words.size() == 3) {
+      host.click(*x, num(2));
+    } else {
+      const auto at = host.locate(rest_of(c, 1));
+      if (!at) fail(c, "no control \"" + rest_of(c, 1) + "\" on screen (`status` lists the layout)");
+      host.click(at->first, at->second);
+    }
+  } else if (cmd == "key") {
+    if (!host.key(arg(1))) fail(c, "unknown key \"" + arg(1) + "\"");
+  } else if (cmd == "type") {
+    host.type(rest_of(c, 1));
   } else if (cmd == "screenshot") {
     host.screenshot(arg(1));
   } else if (cmd == "record") {
@@ -257,6 +281,7 @@ void ScriptRunner::begin(const ScriptCommand& c, StudioSession& s, ScriptHost& h
   } else if (cmd == "status") {
     json status = session_status(s);
     status["frames"] = host.frame_stats();
+    status["layout"] = host.layout();
     status["script"] = {{"source", source_}, {"line", c.line}};
     try {
       write_file_atomically(arg(1), status.dump(2) + "\n");

@@ -21,6 +21,11 @@
 //   camera AZIMUTH ELEVATION DISTANCE
 //   show plots|ghosts|trace|overlay on|off   (view elements)
 //   show plan|run|task|cost|plant|disturbance|files|view on|off   (open a panel section)
+//   click X Y | click NAME...   a left click at (X, Y) logical pixels, or on the control
+//                               the panel drew under NAME (`status` lists them: "Record")
+//   key CHORD                   a key as typed: backspace, enter, escape, tab, ctrl+a, f1
+//   type TEXT...                text typed into the focused field, one key at a time
+//   compare on|off              keep the overlay of the three sets planned (as the panel)
 //   screenshot FILE.png | record FILE.mp4 | record stop
 //   save FILE.json | load FILE.json | model FILE.xml | status FILE.json
 //   quit
@@ -36,6 +41,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -79,6 +85,17 @@ class ScriptHost {
   // `show NAME on|off`; false for a name the host does not know.
   virtual bool show(const std::string& name, bool on) = 0;
   virtual void camera(double azimuth, double elevation, double distance) = 0;
+  // Input as the user gives it, through the same path as the window's events: a click
+  // of the left button at (x, y) logical pixels from the top left; the centre of a
+  // control the panel drew last (nullopt: no control of that name is on screen); a
+  // key chord ("backspace", "ctrl+a", "f1"; false for a name the host does not know);
+  // text typed key by key.
+  virtual void click(double, double) {}
+  virtual std::optional<std::pair<double, double>> locate(const std::string&) { return std::nullopt; }
+  virtual bool key(const std::string&) { return false; }
+  virtual void type(const std::string&) {}
+  // Where the named controls are (for `status`): {"NAME": [x0, y0, x1, y1], ...}.
+  virtual nlohmann::json layout() { return nullptr; }
 };
 
 class ScriptRunner {

@@ -4,6 +4,11 @@
 #include <cmath>
 #include <exception>
 
+#include <cctype>
+#include <cfloat>
+
+#include "app/studio/key_chord.h"
+#include "app/studio/numbered_path.h"
 #include "render/image_io.h"
 
 namespace has::studio {
@@ -16,8 +21,9 @@ nlohmann::json FrameStats::to_json() const {
 }
 
 StudioHost::StudioHost(StudioSession& session, StudioUi& ui, bool immediate,
-                       std::function<void()> new_frame)
-    : session_(session), ui_(ui), immediate_(immediate), new_frame_(std::move(new_frame)) {}
+                       std::function<void()> new_frame, std::function<void(KeyAction)> window_action)
+    : session_(session), ui_(ui), immediate_(immediate), new_frame_(std::move(new_frame)),
+      window_action_(std::move(window_action)) {}
 
 StudioHost::~StudioHost() = default;
 
@@ -50,6 +56,7 @@ void StudioHost::draw_frame(int fb_width, int fb_height) {
   state.recording = recorder_.active();
   state.recording_text = recorder_.status_text();
   if (new_frame_) new_frame_();
+  feed_input();
   const PanelRequests requests = ui_.draw(session_, fb_width, fb_height);
   count_frame();
 
@@ -79,10 +86,124 @@ void StudioHost::draw_frame(int fb_width, int fb_height) {
   if (requests.record_stop) record_stop();
 }
 
+void StudioHost::feed_input() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (click_) {
+    // A scripted click over four frames, as a hand would: hover, press, release, away.
+    Click& c = *click_;
+    io.MousePos = c.frame < 3 ? ImVec2(static_cast<float>(c.x), static_cast<float>(c.y)) : ImVec2(-FLT_MAX, -FLT_MAX);
+    io.MouseDown[0] = c.frame == 1;
+    if (++c.frame > 3) click_.reset();
+  }
+  // The studio's keys only when ImGui does not want them (a text field is being typed in).
+  const bool imgui_keys = io.WantCaptureKeyboard || ImGui::IsAnyItemActive();
+  for (const KeyEvent& press : input_.feed(io)) {
+    if (imgui_keys) continue;
+    if (const Binding* b = binding_for(press.key, press.mods)) run(b->action);
+  }
+}
+
+void StudioHost::run(KeyAction action) {
+  StudioSession& s = session_;
+  PanelState& state = ui_.state();
+  switch (action) {
+    case KeyAction::kPause: s.paused = !s.paused; break;
+    case KeyAction::kReset: s.reset(); break;
+    case KeyAction::kStep:
+      if (s.paused) s.step_once();
+      break;
+    case KeyAction::kReplan: s.replan(); break;
+    case KeyAction::kFaster: s.faster(); break;
+    case KeyAction::kSlower: s.slower(); break;
+    case KeyAction::kScreenshot: screenshot(next_numbered_path(state.screenshot_path)); break;
+    case KeyAction::kHelp: state.show_help = !state.show_help; break;
+    case KeyAction::kTogglePanel: state.show_panel = !state.show_panel; break;
+    case KeyAction::kTogglePlots: state.show_plots = !state.show_plots; break;
+    case KeyAction::kClearSelection:
+      ui_.view().clear_selection();
+      state.show_help = false;
+      break;
+    case KeyAction::kPreviousCamera: ui_.view().cycle_camera(-1); break;
+    case KeyAction::kNextCamera: ui_.view().cycle_camera(+1); break;
+    case KeyAction::kReloadModel: s.open_model(s.model_path()); break;
+    case KeyAction::kQuit:
+    case KeyAction::kFullscreen:
+      if (window_action_) window_action_(action);
+      break;
+    case KeyAction::kNone: break;
+  }
+}
+
+void StudioHost::fresh_layout() {
+  // Headless frames are drawn on demand: draw one, so the layout is the current one.
+  if (immediate_ && !busy()) draw_frame(fb_width_, fb_height_);
+}
+
+void StudioHost::drain() {
+  if (!immediate_) return;
+  while (busy()) draw_frame(fb_width_, fb_height_);
+}
+
+void StudioHost::click(double x, double y) {
+  click_ = Click{x, y, 0};
+  drain();
+}
+
+std::optional<std::pair<double, double>> StudioHost::locate(const std::string& name) {
+  fresh_layout();
+  const auto& layout = ui_.state().layout;
+  const auto it = layout.find(name);
+  if (it == layout.end()) return std::nullopt;
+  const LayoutRect& r = it->second;
+  const double x = 0.5 * (r.x0 + r.x1), y = 0.5 * (r.y0 + r.y1);
+  // Only a control the user could click: inside the panel's window as it is scrolled.
+  const auto panel = layout.find("panel");
+  if (panel == layout.end() || x < panel->second.x0 || x > panel->second.x1 || y < panel->second.y0 ||
+      y > panel->second.y1)
+    return std::nullopt;
+  return std::make_pair(x, y);
+}
+
+bool StudioHost::key(const std::string& chord) {
+  const std::optional<KeyChord> k = parse_chord(chord);
+  if (!k) return false;
+  for (const int modifier : k->modifiers) input_.push_key(modifier, true, 0);
+  input_.push_key(k->key, true, k->mods);
+  input_.push_key(k->key, false, k->mods);
+  for (auto m = k->modifiers.rbegin(); m != k->modifiers.rend(); ++m) input_.push_key(*m, false, 0);
+  drain();
+  return true;
+}
+
+void StudioHost::type(const std::string& text) {
+  for (const char ch : text) {
+    // As a keyboard sends it: the key, its character, the key's release.
+    const std::optional<KeyChord> k = parse_chord(std::string(1, static_cast<char>(std::tolower(ch))));
+    const int key = k ? k->key : 0;
+    if (key) input_.push_key(key, true, 0);
+    input_.push_char(static_cast<unsigned char>(ch));
+    if (key) input_.push_key(key, false, 0);
+  }
+  drain();
+}
+
+nlohmann::json StudioHost::layout() {
+  fresh_layout();
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, r] : ui_.state().layout) out[name] = {r.x0, r.y0, r.x1, r.y1};
+  const StudioLayout& l = ui_.layout();
+  for (const auto& [name, r] : {std::pair{"@view", l.view}, {"@plots", l.plots}, {"@status", l.status}})
+    out[name] = {r.x0, r.y0, r.x1, r.y1};
+  const PanelState& state = ui_.state();
+  out["@shown"] = {{"panel", state.show_panel}, {"plots", state.show_plots}, {"help", state.show_help},
+                   {"camera", state.camera_name}, {"selected", state.selected}};
+  return out;
+}
+
 void StudioHost::capture(const std::string& path) {
   try {
     write_png(ui_.read_frame(), path);
-    session_.set_message("wrote " + path);
+    session_.set_message("wrote " + absolute_path(path));
   } catch (const std::exception& e) {
     session_.set_error(std::string("screenshot not written: ") + e.what());
   }
@@ -106,7 +227,7 @@ void StudioHost::start_recording(const std::string& path) {
   const mjrRect v = ui_.view_rect();
   try {
     recorder_.start(path, v.width, v.height, session_.settings().run.fps);
-    session_.set_message("recording " + path);
+    session_.set_message("recording " + absolute_path(path));
   } catch (const std::exception& e) {
     session_.set_error(std::string("cannot record: ") + e.what());
   }

@@ -13,6 +13,8 @@
 #include <optional>
 #include <string>
 
+#include "app/studio/input_queue.h"
+#include "app/studio/key_bindings.h"
 #include "app/studio/recorder.h"
 #include "app/studio/session.h"
 #include "app/studio/session_script.h"
@@ -31,7 +33,9 @@ class StudioHost final : public ScriptHost {
  public:
   // new_frame: the back-ends' NewFrame calls (and, headless, io.DeltaTime), run before
   // every frame is drawn.
-  StudioHost(StudioSession& session, StudioUi& ui, bool immediate, std::function<void()> new_frame);
+  // window_action: what only the window can do (quit, fullscreen); null headless.
+  StudioHost(StudioSession& session, StudioUi& ui, bool immediate, std::function<void()> new_frame,
+             std::function<void(KeyAction)> window_action = nullptr);
   ~StudioHost() override;
 
   // Draws one frame into the current framebuffer and then does what is due: the panel's
@@ -46,28 +50,50 @@ class StudioHost final : public ScriptHost {
   double fps() const;  // over the last second or so, for the panel
   // Finishes a recording still running (at exit); the result goes to the session.
   void finish_recording();
+  // The window's key and character callbacks queue here (input_queue.h); each frame
+  // feeds ImGui and carries out the studio's own keys (key_bindings.h).
+  InputQueue& input() { return input_; }
+  void run(KeyAction action);
 
   // ScriptHost
   void screenshot(const std::string& path) override;
   void record_start(const std::string& path) override;
   void record_stop() override;
-  bool busy() const override { return shot_.has_value() || record_.has_value(); }
+  bool busy() const override {
+    return shot_.has_value() || record_.has_value() || click_.has_value() || !input_.empty();
+  }
   int lockstep_chunk() const override;
   void lockstep_advanced() override;
   void begin_play() override;
   nlohmann::json frame_stats() const override;
   bool show(const std::string& name, bool on) override;
   void camera(double azimuth, double elevation, double distance) override;
+  void click(double x, double y) override;
+  std::optional<std::pair<double, double>> locate(const std::string& name) override;
+  bool key(const std::string& chord) override;
+  void type(const std::string& text) override;
+  nlohmann::json layout() override;
 
  private:
   void capture(const std::string& path);
   void start_recording(const std::string& path);
   void count_frame();
+  void feed_input();
+  void drain();         // headless: draw frames until the scripted input is taken
+  void fresh_layout();  // headless: a frame drawn now, so the layout is current
+
+  struct Click {
+    double x, y;
+    int frame = 0;  // 0 hover, 1 press, 2 release, 3 away
+  };
 
   StudioSession& session_;
   StudioUi& ui_;
   bool immediate_;
   std::function<void()> new_frame_;
+  std::function<void(KeyAction)> window_action_;
+  InputQueue input_;
+  std::optional<Click> click_;
   int fb_width_ = 0, fb_height_ = 0;
   std::optional<std::string> shot_;
   int shot_frames_left_ = 0;

@@ -19,6 +19,24 @@ constexpr ImU32 kMotorColour = IM_COL32(70, 220, 110, 255);
 constexpr ImU32 kSetColours[3] = {IM_COL32(70, 220, 110, 255), IM_COL32(255, 110, 170, 255),
                                   IM_COL32(190, 130, 255, 255)};
 
+// The least each time course's y axis covers (plot_widget.h), so noise stays flat: the
+// controls their box (ctrlrange: valves [0, 1], motor [-1, 1]); pressures [0, 1] (the
+// muscles' force peaks at P = 2/3); at least 0.2 rad of angle, 1 rad/s of velocity and
+// 1 N m of torque around the data (a few per cent of Case 1's swing, of the muscles'
+// 15 N m).
+struct SignalScale {
+  std::optional<std::pair<double, double>> include;
+  double min_span = 0.0;
+};
+const SignalScale kAngleScale{std::nullopt, 0.2};
+const SignalScale kVelocityScale{std::nullopt, 1.0};
+const SignalScale kTorqueScale{std::nullopt, 1.0};
+const SignalScale kPressureScale{std::make_pair(0.0, 1.0), 0.0};
+
+SignalScale control_scale(const ControlBounds& box, int k) {
+  return {std::make_pair(box.lower[k], box.upper[k]), 0.0};
+}
+
 ImU32 faded(ImU32 c) { return (c & 0x00FFFFFFu) | (110u << IM_COL32_A_SHIFT); }
 
 // What a plot needs of one trajectory.
@@ -91,6 +109,7 @@ void StudioPlots::draw(const StudioSession& session, ImVec2 pos, ImVec2 size) {
   }
   const LiveSimulation& sim = session.sim();
   const PlantParameters& p = plant(session);
+  const ControlBounds box = read_control_bounds(session.plant_model());
   Courses plan, mpc, run;
   bool has_mpc = false;
   // The time axis: the whole trial when it is short (steady, like the paper's figures),
@@ -117,11 +136,14 @@ void StudioPlots::draw(const StudioSession& session, ImVec2 pos, ImVec2 size) {
   const float cell_h = (avail.y - ImGui::GetStyle().ItemSpacing.y) / 2.0f;
   const ImVec2 cell(std::max(cell_w, 40.0f), std::max(cell_h, 30.0f));
 
-  const auto course = [&](const char* id, const char* title,
+  const auto course = [&](const char* id, const char* title, const SignalScale& scale,
                           std::vector<PlotSeries> lines) {
     PlotAxes axes;
     axes.title = title;
+    axes.x_label = "t [s]";
     axes.x_range = std::make_pair(std::max(0.0, t_end - kWindow), t_end);
+    axes.y_include = scale.include;
+    axes.y_min_span = scale.min_span;
     axes.cursor_x = now;
     plot(id, cell, axes, lines);
   };
@@ -135,20 +157,20 @@ void StudioPlots::draw(const StudioSession& session, ImVec2 pos, ImVec2 size) {
   };
 
   ImGui::BeginGroup();
-  course("##theta", "theta [rad]", planned_and_run(plan.theta, mpc.theta, run.theta));
+  course("##theta", "theta [rad]", kAngleScale, planned_and_run(plan.theta, mpc.theta, run.theta));
   ImGui::SameLine();
-  course("##omega", "omega [rad/s]", planned_and_run(plan.omega, mpc.omega, run.omega));
+  course("##omega", "omega [rad/s]", kVelocityScale, planned_and_run(plan.omega, mpc.omega, run.omega));
   ImGui::SameLine();
-  course("##tau", "torque [N m]",
+  course("##tau", "torque [N m]", kTorqueScale,
          {series("", plan.t, plan.tau_a, faded(kMuscleColour), 1.2f), series("", plan.t, plan.tau_m, faded(kMotorColour), 1.2f),
           series("tau_a", run.t, run.tau_a, kMuscleColour, 2.0f), series("tau_m", run.t, run.tau_m, kMotorColour, 2.0f)});
-  course("##vm", "vm (motor)", planned_and_run(plan.vm, mpc.vm, run.vm));
+  course("##vm", "vm (motor)", control_scale(box, kMotor), planned_and_run(plan.vm, mpc.vm, run.vm));
   ImGui::SameLine();
-  course("##vv", "vv1, vv2 (valves)",
+  course("##vv", "vv1, vv2 (valves)", control_scale(box, kValve1),
          {series("", plan.t, plan.vv1, faded(kMuscleColour), 1.2f), series("", plan.t, plan.vv2, faded(kMuscle2Colour), 1.2f),
           series("vv1", run.t, run.vv1, kMuscleColour, 2.0f), series("vv2", run.t, run.vv2, kMuscle2Colour, 2.0f)});
   ImGui::SameLine();
-  course("##p", "P1, P2 (pressures)",
+  course("##p", "P1, P2 (pressures)", kPressureScale,
          {series("", plan.t, plan.p1, faded(kMuscleColour), 1.2f), series("", plan.t, plan.p2, faded(kMuscle2Colour), 1.2f),
           series("P1", run.t, run.p1, kMuscleColour, 2.0f), series("P2", run.t, run.p2, kMuscle2Colour, 2.0f)});
   ImGui::EndGroup();
@@ -160,10 +182,11 @@ void StudioPlots::draw(const StudioSession& session, ImVec2 pos, ImVec2 size) {
   for (int i = 0; i < 3; ++i) {
     if (const auto cp = comparison.plan(i)) {
       const Courses c = of_plan(cp->result.best.plan, sim.dt(), 0, p);
-      phase.push_back(series(std::string(to_string(Comparison::kSets[i])), c.theta, c.omega, kSetColours[i], 1.5f));
+      phase.push_back(series(std::string(to_string(Comparison::kSets[i])), c.theta, c.omega, kSetColours[i], 1.8f));
+      phase.back().dashed = true;  // told apart from the plan (solid blue) and the run
     }
   }
-  phase.push_back(series(comparison.requested() ? "" : "plan", plan.theta, plan.omega, kPlan, 1.5f));
+  phase.push_back(series("plan", plan.theta, plan.omega, kPlan, 1.5f));
   if (has_mpc) phase.push_back(series("", mpc.theta, mpc.omega, kMpcPlan, 1.2f));
   phase.push_back(series("run", run.theta, run.omega, kExecuted, 2.0f));
   std::vector<PlotMarker> markers;

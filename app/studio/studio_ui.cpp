@@ -4,36 +4,90 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
 
 #include <backends/imgui_impl_opengl2.h>
+
+#include "app/studio/key_bindings.h"
+#include "app/studio/status_bar.h"
 
 namespace has::studio {
 
 StudioUi::StudioUi(bool offscreen, int width, int height)
     : offscreen_(offscreen), view_(offscreen, width, height) {}
 
+namespace {
+
+ImVec2 min_of(const LayoutRect& r) { return ImVec2(r.x0, r.y0); }
+ImVec2 size_of(const LayoutRect& r) { return ImVec2(r.width(), r.height()); }
+
+// The F1 overlay: every key and mouse action, from the one list of key_bindings.h.
+void draw_help(const LayoutRect& area, bool* open) {
+  const ImVec2 centre((area.x0 + area.x1) * 0.5f, (area.y0 + area.y1) * 0.5f);
+  ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize;
+  if (ImGui::Begin("Keys and mouse (F1 to close)", open, flags)) {
+    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+      const char* previous = nullptr;
+      for (const Binding& b : bindings()) {
+        if (previous && std::string(previous) == b.input) continue;
+        previous = b.input;
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(b.input);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(b.does);
+      }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace
+
 PanelRequests StudioUi::draw(StudioSession& session, int fb_width, int fb_height) {
   fb_width_ = fb_width;
   fb_height_ = fb_height;
   ImGuiIO& io = ImGui::GetIO();
+  ImGui::NewFrame();
   const float w = io.DisplaySize.x, h = io.DisplaySize.y;
   const float scale_x = w > 0 ? fb_width / w : 1.0f, scale_y = h > 0 ? fb_height / h : 1.0f;
-  const float panel_w = std::clamp(0.3f * w, 330.0f, 440.0f);
-  const float plots_h = state_.show_plots ? std::clamp(0.34f * h, 200.0f, 340.0f) : 0.0f;
-  view_min_ = ImVec2(panel_w, 0.0f);
-  view_max_ = ImVec2(w, h - plots_h);
-  view_rect_ = {static_cast<int>(panel_w * scale_x), static_cast<int>(plots_h * scale_y),
-                std::max(0, fb_width - static_cast<int>(panel_w * scale_x)),
-                std::max(0, fb_height - static_cast<int>(plots_h * scale_y))};
+  layout_ = compute_layout(w, h, state_.show_plots, ImGui::GetTextLineHeightWithSpacing(),
+                           ImGui::GetStyle().WindowPadding.y);
+  if (!state_.show_panel) {
+    layout_.view.x0 = layout_.plots.x0 = 0.0f;
+    layout_.panel.x1 = 0.0f;
+  }
+  const LayoutRect& v = layout_.view;
+  view_min_ = ImVec2(v.x0, v.y0);
+  view_max_ = ImVec2(v.x1, v.y1);
+  view_rect_ = {static_cast<int>(v.x0 * scale_x), static_cast<int>((h - v.y1) * scale_y),
+                std::max(0, static_cast<int>(v.width() * scale_x)), std::max(0, static_cast<int>(v.height() * scale_y))};
 
-  ImGui::NewFrame();
-  PanelRequests requests = panel_.draw(session, state_, ImVec2(0, 0), ImVec2(panel_w, h));
-  if (state_.show_plots) plots_.draw(session, ImVec2(panel_w, h - plots_h), ImVec2(w - panel_w, plots_h));
+  PanelRequests requests;
+  if (state_.show_panel) requests = panel_.draw(session, state_, min_of(layout_.panel), size_of(layout_.panel));
+  else state_.layout.clear();
+  if (state_.show_plots) plots_.draw(session, min_of(layout_.plots), size_of(layout_.plots));
+  draw_status_bar(session, state_, min_of(layout_.status), size_of(layout_.status));
+  if (session.paused) {
+    // The view says so too, where the eye is.
+    const char* text = "PAUSED (space)";
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    const ImVec2 at(v.x1 - size.x - 12.0f, v.y0 + 8.0f);
+    dl->AddRectFilled(ImVec2(at.x - 6, at.y - 3), ImVec2(at.x + size.x + 6, at.y + size.y + 3), IM_COL32(20, 22, 28, 210), 3.0f);
+    dl->AddText(at, IM_COL32(255, 255, 255, 255), text);
+  }
+  if (state_.show_help) draw_help(layout_.view, &state_.show_help);
   if (state_.reset_camera) {
     view_.reset_camera();
     state_.reset_camera = false;
   }
   state_.selected = view_.selected_name();
+  state_.camera_name = view_.camera_name();
   ImGui::Render();
 
   view_.sync(session);

@@ -1,5 +1,6 @@
 // One frame of the whole studio, the same in the window and headless: the ImGui panel on
-// the left, the plots along the bottom, the MuJoCo view in the rest; the view is drawn
+// the left, the status bar along the bottom, the plots above it, the MuJoCo view in the
+// rest (studio_layout.h), the F1 overlay of keys on top when asked; the view is drawn
 // first, then ImGui on top through its OpenGL2 back-end (the one that works under OSMesa
 // as well as GLX). The caller has made the GL context current, created the ImGui context
 // and called the back-ends' NewFrame.
@@ -10,6 +11,7 @@
 
 #include "app/studio/panel.h"
 #include "app/studio/session.h"
+#include "app/studio/studio_layout.h"
 #include "app/studio/studio_plots.h"
 #include "app/studio/studio_view.h"
 #include "render/image.h"
@@ -35,6 +37,8 @@ class StudioUi {
   ImVec2 view_min() const { return view_min_; }
   ImVec2 view_max() const { return view_max_; }
 
+  // The regions of the last frame (logical pixels).
+  const StudioLayout& layout() const { return layout_; }
   StudioView& view() { return view_; }
   PanelState& state() { return state_; }
 
@@ -44,6 +48,7 @@ class StudioUi {
   StudioPanel panel_;
   StudioPlots plots_;
   PanelState state_;
+  StudioLayout layout_;
   mjrRect view_rect_{0, 0, 0, 0};
   ImVec2 view_min_, view_max_;
   int fb_width_ = 0, fb_height_ = 0;

@@ -8,6 +8,7 @@
 
 #include "engine/trajectory.h"
 #include "model/reference_dynamics.h"
+#include "app/studio/ui_text.h"
 #include "render/render_error.h"
 
 namespace has::studio {
@@ -184,7 +185,7 @@ OverlayInfo StudioView::overlay_info(const StudioSession& session) const {
   OverlayInfo info;
   const Scenario& s = session.settings();
   info.title = (s.name.empty() ? std::string("ankle") : s.name) + " - " +
-               std::string(to_string(s.actuators)) + " - " + std::string(to_string(s.run.mode));
+               std::string(to_string(s.actuators)) + " - " + run_mode_label(s.run.mode);
   info.target_theta = s.x_des[kTheta];
   if (const auto plan = session.plan()) info.cost = plan->result.best.cost;
   const LiveSimulation& sim = session.sim();
@@ -250,7 +251,7 @@ void StudioView::render(StudioSession& session, const mjrRect& viewport, const V
 }
 
 void StudioView::drag_camera(int button, bool shift, double dx, double dy) {
-  if (!scene_) return;
+  if (!scene_ || camera_index_ >= 0) return;  // a fixed camera does not move
   int action = mjMOUSE_ZOOM;
   if (button == 0) action = shift ? mjMOUSE_ROTATE_H : mjMOUSE_ROTATE_V;
   if (button == 1) action = shift ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V;
@@ -310,11 +311,38 @@ std::string StudioView::selected_name() const {
 }
 
 void StudioView::set_camera(double azimuth, double elevation, double distance) {
+  camera_index_ = -1;
+  camera_.type = mjCAMERA_FREE;
   camera_.azimuth = azimuth;
   camera_.elevation = elevation;
   camera_.distance = std::max(0.1, distance);
 }
 
-void StudioView::reset_camera() { frame_ankle(&camera_); }
+void StudioView::reset_camera() {
+  camera_index_ = -1;
+  frame_ankle(&camera_);
+}
+
+void StudioView::cycle_camera(int step) {
+  const int count = model_ ? model_->ncam + 1 : 1;  // the free camera first
+  camera_index_ = ((camera_index_ + 1 + step) % count + count) % count - 1;
+  if (camera_index_ < 0) {
+    camera_.type = mjCAMERA_FREE;
+  } else {
+    camera_.type = mjCAMERA_FIXED;
+    camera_.fixedcamid = camera_index_;
+  }
+}
+
+std::string StudioView::camera_name() const {
+  if (camera_index_ < 0 || !model_) return "free camera";
+  const char* name = mj_id2name(model_.get(), mjOBJ_CAMERA, camera_index_);
+  return std::string("camera ") + (name ? name : std::to_string(camera_index_));
+}
+
+void StudioView::clear_selection() {
+  perturb_.select = 0;
+  perturb_.active = 0;
+}
 
 }  // namespace has::studio

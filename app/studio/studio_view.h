@@ -62,6 +62,10 @@ class StudioView {
 
   void set_camera(double azimuth, double elevation, double distance);
   void reset_camera();
+  // [ and ]: through the free camera and the MJCF's cameras, by `step` (+1 or -1).
+  void cycle_camera(int step);
+  std::string camera_name() const;  // "free camera" or "camera NAME"
+  void clear_selection();           // Esc
 
   const mjrContext& context() const { return con_; }
 
@@ -85,6 +89,7 @@ class StudioView {
   bool con_made_ = false;
   OverlayPainter overlay_;
   mjvCamera camera_;
+  int camera_index_ = -1;  // -1: the free camera; else the MJCF camera of that id
   mjvOption option_;
   mjvPerturb perturb_;
   int joint_ = -1, foot_ = -1;

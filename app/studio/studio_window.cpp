@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -107,24 +108,41 @@ void on_scroll(GLFWwindow* w, double, double dy) {
   in.ui->view().scroll(dy);
 }
 
-void on_key(GLFWwindow* w, int key, int, int action, int) {
-  if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
-  Input& in = input_of(w);
-  StudioSession& s = *in.session;
-  switch (key) {
-    case GLFW_KEY_SPACE: s.paused = !s.paused; break;
-    case GLFW_KEY_BACKSPACE: s.reset(); break;
-    case GLFW_KEY_RIGHT:
-      if (s.paused) s.step_once();
-      break;
-    case GLFW_KEY_R: s.replan(); break;
-    case GLFW_KEY_EQUAL:
-    case GLFW_KEY_KP_ADD: s.speed = std::min(16.0, s.speed * 2.0); break;
-    case GLFW_KEY_MINUS:
-    case GLFW_KEY_KP_SUBTRACT: s.speed = std::max(1.0 / 64.0, s.speed / 2.0); break;
-    case GLFW_KEY_F12: in.host->screenshot(in.ui->state().screenshot_path); break;
-    default: break;
+// Keys and characters are queued, not given to ImGui at once (input_queue.h).
+void on_key(GLFWwindow* w, int key, int, int action, int mods) {
+  if (action == GLFW_REPEAT || input_of(w).host == nullptr) return;  // ImGui repeats held keys
+  input_of(w).host->input().push_key(key, action == GLFW_PRESS, mods);
+}
+
+void on_char(GLFWwindow* w, unsigned int codepoint) {
+  if (input_of(w).host != nullptr) input_of(w).host->input().push_char(codepoint);
+}
+
+// F5: the primary monitor's whole screen, and back to the window as it was.
+void toggle_fullscreen(GLFWwindow* window) {
+  static int x = 0, y = 0, width = 0, height = 0;
+  if (glfwGetWindowMonitor(window) != nullptr) {
+    glfwSetWindowMonitor(window, nullptr, x, y, width, height, GLFW_DONT_CARE);
+    return;
   }
+  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+  if (mode == nullptr) return;
+  glfwGetWindowPos(window, &x, &y);
+  glfwGetWindowSize(window, &width, &height);
+  glfwSetWindowMonitor(window, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+}
+
+// Dear ImGui's default font at the monitor's content scale (HiDPI), and the style's
+// sizes with it.
+void scale_fonts(GLFWwindow* window) {
+  float sx = 1.0f, sy = 1.0f;
+  glfwGetWindowContentScale(window, &sx, &sy);
+  const float scale = std::clamp(std::max(sx, sy), 1.0f, 4.0f);
+  ImFontConfig font;
+  font.SizePixels = std::round(13.0f * scale);
+  ImGui::GetIO().Fonts->AddFontDefault(&font);
+  ImGui::GetStyle().ScaleAllSizes(scale);
 }
 
 void on_drop(GLFWwindow* w, int count, const char** paths) {
@@ -178,18 +196,28 @@ int run_window(StudioSession& session, const WindowOptions& options, ScriptRunne
     glfwSetCursorPosCallback(window, on_cursor);
     glfwSetMouseButtonCallback(window, on_button);
     glfwSetScrollCallback(window, on_scroll);
-    glfwSetKeyCallback(window, on_key);
     glfwSetDropCallback(window, on_drop);
+    scale_fonts(window);
     ImGui_ImplGlfw_InitForOpenGL(window, true);
+    // After ImGui's: its key and character callbacks are replaced (not chained), so
+    // every key goes through the queue.
+    glfwSetKeyCallback(window, on_key);
+    glfwSetCharCallback(window, on_char);
     ImGui_ImplOpenGL2_Init();
     {
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
       StudioUi ui(false, fb_w, fb_h);
-      StudioHost host(session, ui, false, [] {
-        ImGui_ImplOpenGL2_NewFrame();
-        ImGui_ImplGlfw_NewFrame();
-      });
+      StudioHost host(
+          session, ui, false,
+          [] {
+            ImGui_ImplOpenGL2_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+          },
+          [window](KeyAction action) {
+            if (action == KeyAction::kQuit) glfwSetWindowShouldClose(window, GLFW_TRUE);
+            if (action == KeyAction::kFullscreen) toggle_fullscreen(window);
+          });
       input.session = &session;
       input.ui = &ui;
       input.host = &host;
