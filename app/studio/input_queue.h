@@ -22,6 +22,10 @@ struct KeyEvent {
   unsigned codepoint = 0; // is_char true
 };
 
+// io.KeyMap as ImGui 1.86's GLFW back-end sets it (GLFW key codes index io.KeysDown):
+// the headless studio has no platform back-end and sets it with this.
+void map_glfw_keys(ImGuiIO& io);
+
 class InputQueue {
  public:
   void push_key(int key, bool down, int mods);  // GLFW_REPEAT is not queued: ImGui repeats

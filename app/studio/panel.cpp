@@ -305,6 +305,9 @@ void StudioPanel::task_section(StudioSession& session, PanelState& state, Scenar
   const std::string label = "horizon [s], " + count_text(steps, "step") + "###horizon";
   const double hlo = next.dt, hhi = 5.0;
   double horizon = next.horizon_s;
+  const float label_w = ImGui::CalcTextSize(label.substr(0, label.find("###")).c_str()).x;
+  ImGui::SetNextItemWidth(std::min(ImGui::CalcItemWidth(), ImGui::GetContentRegionAvail().x - label_w -
+                                                               ImGui::GetStyle().ItemInnerSpacing.x));
   if (ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &horizon, &hlo, &hhi, "%.3f")) {
     const double rounded = rounded_horizon(horizon, next.dt);
     if (std::abs(rounded - horizon) > 1e-9 * std::max(1.0, horizon) && ImGui::GetIO().WantTextInput)
@@ -366,6 +369,7 @@ void StudioPanel::plant_section(StudioSession& session, PanelState& state, Scena
   if (ImGui::Checkbox("the planner knows the edits", &o.plan_with_plant)) session.set_planner_options(o);
   tooltip("off: the simulated plant differs from the planner's model\n(a model mismatch, as `record` runs it)");
   ImGui::TextColored(kDimColour, "applied on Enter or when the field loses focus");
+  note(state, "plant hint");
   PlantParameters shown = simulated_plant(base_, next.run);
   for (std::string_view name : parameter_names()) {
     const std::string key(name);

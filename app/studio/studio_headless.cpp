@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "app/studio/gl_provider.h"
+#include "app/studio/input_queue.h"
 #include "app/studio/studio_host.h"
 #include "app/studio/studio_ui.h"
 #include "render/offscreen_context.h"
@@ -27,6 +28,7 @@ int run_headless(StudioSession& session, const HeadlessOptions& options, ScriptR
     io.IniFilename = nullptr;
     io.DisplaySize = ImVec2(static_cast<float>(options.width), static_cast<float>(options.height));
     io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);  // no mouse: nothing hovered
+    map_glfw_keys(io);                         // scripted keys are GLFW's, as in the window
     ImGui::StyleColorsDark();
     ImGui_ImplOpenGL2_Init();
     int code = 0;

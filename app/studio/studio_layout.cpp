@@ -1,6 +1,7 @@
 #include "app/studio/studio_layout.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace has::studio {
 
@@ -12,9 +13,10 @@ StudioLayout compute_layout(float width, float height, bool show_plots, float li
   // The panel needs about 26 characters of label beside its fields; in font units, so
   // a larger font (HiDPI) widens it. A third of a small window, at most 440 px at 1x.
   const float em = line_height;
-  const float panel_w = std::min(std::clamp(0.3f * width, 17.0f * em, 25.0f * em), 0.45f * width);
+  const float panel_w = std::round(std::min(std::clamp(0.3f * width, 17.0f * em, 25.0f * em), 0.45f * width));
   // The plots: two rows of figures with titles and tick labels need about 11 lines.
-  const float plots_h = show_plots ? std::min(std::clamp(0.34f * body_h, 11.0f * em, 19.0f * em), 0.5f * body_h) : 0.0f;
+  const float plots_h =
+      show_plots ? std::round(std::min(std::clamp(0.34f * body_h, 11.0f * em, 19.0f * em), 0.5f * body_h)) : 0.0f;
   l.status = {0.0f, body_h, width, height};
   l.panel = {0.0f, 0.0f, panel_w, body_h};
   l.plots = {panel_w, body_h - plots_h, width, body_h};

@@ -27,9 +27,10 @@ using test::run_studio;
 using test::TempFolder;
 using test::write_text;
 
-// The layout at 1280x800 (app/studio/studio_ui.cpp): the panel is the left 30 %
-// (384 px), the plots the bottom 34 % (272 px), the 3D view the rest.
-constexpr int kWidth = 1280, kHeight = 800, kPanelRight = 384, kViewBottom = 800 - 272;
+// The layout at 1280x800 (app/studio/studio_layout.cpp): the panel is the left 30 %
+// (384 px), the status bar the bottom 84 px (4 lines of 17 px and its padding), the
+// plots 34 % of the rest above it (243 px), the 3D view the rest.
+constexpr int kWidth = 1280, kHeight = 800, kPanelRight = 384, kStatusTop = 800 - 84, kViewBottom = kStatusTop - 243;
 
 struct Region {
   int x0, y0, x1, y1;  // pixels, y down, [x0, x1) x [y0, y1)
@@ -63,7 +64,7 @@ void expect_panel_and_scene(const std::string& png) {
   const Image img = read_png(png);
   ASSERT_EQ(img.width, kWidth);
   ASSERT_EQ(img.height, kHeight);
-  const Region panel{8, 60, kPanelRight - 16, kHeight - 8};
+  const Region panel{8, 60, kPanelRight - 16, kStatusTop - 8};
   const Region view{kPanelRight + 4, 40, kWidth - 4, kViewBottom - 4};
   EXPECT_GT(fraction(img, panel, imgui_window_background), 0.4) << "no ImGui panel in " << png;
   EXPECT_GT(fraction(img, panel, imgui_text), 0.005) << "no text in the panel of " << png;
@@ -170,8 +171,8 @@ TEST(StudioExecutable, ABadSettingsFileOrMjcfLeavesTheSessionAndShowsTheError) {
     EXPECT_EQ((*after)["model"], before["model"]) << "the model stays";
     EXPECT_EQ((*after)["plan"], before["plan"]);
   }
-  // The error text is in the panel (the error colour appears only with an error).
-  const Region top{4, 20, kPanelRight - 8, 140};
+  // The error text is in the status bar (the error colour appears only with an error).
+  const Region top{4, kStatusTop, kWidth - 4, kHeight - 4};
   EXPECT_EQ(fraction(read_png(tmp / "before.png"), top, error_red), 0.0);
   EXPECT_GT(fraction(read_png(tmp / "after.png"), top, error_red), 0.001);
   expect_panel_and_scene(tmp / "after.png");
@@ -196,8 +197,8 @@ TEST(StudioExecutable, RecordWritesAnMp4OfTheViewPacedBySimulatedTime) {
   const std::string command = "ffprobe -v error -count_frames -show_entries stream=width,height,nb_read_frames -of csv=p=0 " +
                               quoted(video) + " > " + quoted(out);
   ASSERT_EQ(std::system(command.c_str()), 0);
-  // The 3D view only (1280 - 384 by 800 - 272), not the panel.
-  EXPECT_EQ(read_text(out), "896,528,16\n");
+  // The 3D view only (1280 - 384 by 473), not the panel.
+  EXPECT_EQ(read_text(out), "896," + std::to_string(kViewBottom - kViewBottom % 2) + ",16\n");
 }
 
 TEST(StudioExecutable, WithoutADisplayItSaysSoAndNamesTheHeadlessCommand) {

@@ -1,0 +1,174 @@
+// The headless studio driven as a user drives it, by scripted clicks and keys through the
+// same paths as the window's events (the input queue, ImGui, the studio's keys), with
+// the layout of every named control read back from the status dump:
+//  - no message, error, recording state or run mode moves a control: the issue's "click
+//    Record, then click the same spot to stop" stops the recording;
+//  - the recording is not drawn in the error's red;
+//  - a Table I field and a Disturbance field apply a typed value when they lose focus;
+//  - the keys of simulate (Tab, Shift+Tab, F1, Esc, [ ], Ctrl+L), the speed keys' range,
+//    numbered screenshots with absolute paths;
+//  - at 1024x640 every control and status line fits inside the panel's width.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "render/image_io.h"
+#include "scenario/scenario_json.h"
+#include "studio_test_support.h"
+
+namespace has::studio {
+namespace {
+
+using nlohmann::json;
+using test::Exited;
+using test::quoted;
+using test::read_text;
+using test::run_studio;
+using test::TempFolder;
+using test::write_text;
+
+std::string settings_file(const TempFolder& tmp) {
+  const std::string path = tmp / "short.json";
+  save_scenario(test::short_case(2), path);
+  return path;
+}
+
+// Runs `script` headless at `size` in the folder `tmp` (numbered pictures land there).
+Exited run_script(const TempFolder& tmp, const std::string& script, const std::string& size = "1280x800") {
+  const std::string path = tmp / "session.txt";
+  write_text(path, script);
+  return run_studio("studio --headless --size " + size + " " + quoted(settings_file(tmp)) + " --script " + quoted(path),
+                    tmp, false, "cd " + quoted(tmp.path().string()) + " && ");
+}
+
+json status_of(const TempFolder& tmp, const std::string& name) { return json::parse(read_text(tmp / name)); }
+
+// The named controls of the panel (the regions of the window start with "@").
+json controls(const json& status) {
+  json out = json::object();
+  const json& layout = status["layout"];
+  for (auto it = layout.begin(); it != layout.end(); ++it)
+    if (it.key()[0] != '@') out[it.key()] = it.value();
+  return out;
+}
+
+// The Files section in view, with what is above it closed, as the issue's user had it.
+const char* kFilesInView = "replan\nshow plan off\nshow cost off\nshow task off\nshow files on\n";
+
+TEST(StudioUi, NoMessageErrorRecordingOrModeMovesAControl) {
+  TempFolder tmp;
+  const Exited run = run_script(
+      tmp, std::string(kFilesInView) + "status s0.json\n"
+           "screenshot " + tmp / "shot.png" + "\nstatus s1.json\n"   // a message
+           "click Record\nrun 0.2\nstatus s2.json\n"                 // recording
+           "screenshot " + tmp / "recording.png" + "\n"
+           "load " + tmp / "missing.json" + "\nstatus s3.json\n"     // an error
+           "mode mpc\nrun 0.1\nstatus s4.json\n"                     // the MPC readout
+           "mode feedback\nrun 0.1\nstatus s5.json\nquit\n");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json s0 = status_of(tmp, "s0.json");
+  ASSERT_TRUE(s0["layout"].contains("Record")) << s0["layout"];
+  ASSERT_GT(controls(s0).size(), 10u);
+  EXPECT_NE(status_of(tmp, "s1.json")["message"], "");
+  EXPECT_NE(status_of(tmp, "s2.json")["message"].get<std::string>().find("recording "), std::string::npos);
+  EXPECT_NE(status_of(tmp, "s3.json")["error"], "");
+  for (const char* later : {"s1.json", "s2.json", "s3.json", "s4.json", "s5.json"})
+    EXPECT_EQ(controls(status_of(tmp, later)), controls(s0)) << later << " moved a control";
+
+  // The recording's line is amber, not the error's red (1.0, 0.42, 0.38), and the bar
+  // holds it: no pixel of the panel above the bar is red or amber.
+  const Image img = read_png(tmp / "recording.png");
+  const json bar = s0["layout"]["@status"];
+  long red = 0, amber = 0;
+  for (int y = bar[1].get<int>(); y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const unsigned char* p = img.at(x, y);
+      if (p[0] > 200 && p[1] > 60 && p[1] < 150 && p[2] < 150) ++red;
+      if (p[0] > 200 && p[1] > 160 && p[1] < 215 && p[2] < 120) ++amber;
+    }
+  EXPECT_GT(amber, 20) << "the recording state is shown in the status bar";
+  EXPECT_EQ(red, 0) << "recording is not an error";
+}
+
+TEST(StudioUi, ClickRecordThenTheSameSpotStopsTheRecording) {
+  TempFolder tmp;
+  // Where Record is, with nothing shown yet.
+  ASSERT_EQ(run_script(tmp, std::string(kFilesInView) + "status where.json\nquit\n").exit_code, 0);
+  const json record = status_of(tmp, "where.json")["layout"]["Record"];
+  const std::string spot = std::to_string((record[0].get<double>() + record[2].get<double>()) / 2) + " " +
+                           std::to_string((record[1].get<double>() + record[3].get<double>()) / 2);
+  const Exited run = run_script(tmp, std::string(kFilesInView) + "click " + spot + "\nrun 0.3\nclick " + spot +
+                                         "\nrun 0.1\nstatus after.json\nquit\n");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json after = status_of(tmp, "after.json");
+  // 0.3 s at 30 frames per second of simulated time: the first frame and 9 more.
+  EXPECT_EQ(after["message"], "wrote " + tmp / "studio-0001.mp4" + " (10 frames)") << after["message"];
+  EXPECT_EQ(after["error"], "");
+  EXPECT_TRUE(std::filesystem::is_regular_file(tmp / "studio-0001.mp4"));
+  EXPECT_FALSE(std::filesystem::exists(tmp / "studio-0001.png")) << "the second click hit Screenshot";
+}
+
+TEST(StudioUi, TypedValuesApplyWhenTheFieldLosesFocus) {
+  TempFolder tmp;
+  // Ctrl+A selects the field's text, the keys replace it, Backspace corrects it, and a
+  // click elsewhere (no Enter) applies it.
+  const Exited run = run_script(
+      tmp, "set disturbance {\"kind\": \"step\", \"time_s\": 0.2, \"torque\": 1}\n"
+           "replan\nshow plan off\nshow run off\nshow task off\nshow cost off\nshow plant on\nshow disturbance on\n"
+           "click plant alpha\nkey ctrl+a\ntype 8000\nkey backspace\nkey backspace\nclick plant hint\n"
+           "click torque [N m]\nkey ctrl+a\ntype -2.5\nclick plant hint\nstatus typed.json\nquit\n");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json s = status_of(tmp, "typed.json");
+  EXPECT_EQ(s["error"], "");
+  EXPECT_EQ(s["settings"]["plant"]["alpha"], 80.0) << s["settings"];
+  EXPECT_EQ(s["settings"]["disturbance"]["torque"], -2.5) << s["settings"];
+}
+
+TEST(StudioUi, SimulatesKeysAndNumberedScreenshots) {
+  TempFolder tmp;
+  std::string script = "replan\n";
+  for (int i = 0; i < 8; ++i) script += "key -\n";
+  script += "status slow.json\n";
+  for (int i = 0; i < 10; ++i) script += "key shift+=\n";
+  script +=
+      "status fast.json\nkey f12\nkey f12\nstatus shots.json\n"
+      "key tab\nkey shift+tab\nkey ]\nkey f1\nstatus hidden.json\n"
+      "key tab\nkey shift+tab\nkey [\nkey escape\nkey ctrl+l\nstatus back.json\nquit\n";
+  const Exited run = run_script(tmp, script);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(status_of(tmp, "slow.json")["run"]["speed"], 1.0 / 32.0) << "the slider's lower end";
+  EXPECT_EQ(status_of(tmp, "fast.json")["run"]["speed"], 8.0) << "the slider's upper end";
+  EXPECT_TRUE(std::filesystem::is_regular_file(tmp / "studio-0001.png"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(tmp / "studio-0002.png")) << "the second did not overwrite the first";
+  EXPECT_EQ(status_of(tmp, "shots.json")["message"], "wrote " + tmp / "studio-0002.png");
+  const json hidden = status_of(tmp, "hidden.json")["layout"]["@shown"];
+  EXPECT_EQ(hidden["panel"], false);
+  EXPECT_EQ(hidden["plots"], false);
+  EXPECT_EQ(hidden["help"], true);
+  EXPECT_EQ(hidden["camera"], "camera side") << "the MJCF's camera after the free one";
+  EXPECT_EQ(status_of(tmp, "hidden.json")["layout"]["@view"][0], 0.0) << "the view takes the panel's place";
+  const json back = status_of(tmp, "back.json");
+  EXPECT_EQ(back["layout"]["@shown"]["panel"], true);
+  EXPECT_EQ(back["layout"]["@shown"]["plots"], true);
+  EXPECT_EQ(back["layout"]["@shown"]["help"], false) << "Esc closes the overlay";
+  EXPECT_EQ(back["layout"]["@shown"]["camera"], "free camera");
+  EXPECT_EQ(back["message"].get<std::string>().rfind("opened model /", 0), 0u) << back["message"];
+}
+
+TEST(StudioUi, AtTheSmallestSupportedSizeEveryControlFitsThePanel) {
+  TempFolder tmp;
+  const Exited run = run_script(tmp, "replan\nstatus small.json\nquit\n", "1024x640");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json s = status_of(tmp, "small.json");
+  const double right = s["layout"]["panel"][2].get<double>();
+  ASSERT_TRUE(s["layout"].contains("termination")) << "the plan's termination line";
+  const json named = controls(s);
+  for (auto it = named.begin(); it != named.end(); ++it)
+    EXPECT_LE(it.value()[2].get<double>(), right) << it.key() << " is cut off at the panel's edge";
+  EXPECT_EQ(s["layout"]["@status"][3], 640.0);
+}
+
+}  // namespace
+}  // namespace has::studio
