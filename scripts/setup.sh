@@ -13,7 +13,7 @@ packages=(
   coinor-libipopt-dev
   libmgl-dev libpng-dev
   libglfw3-dev libimgui-dev libstb-dev libosmesa6-dev
-  ffmpeg xvfb xauth
+  ffmpeg xvfb xauth xdotool
   libgtest-dev libbenchmark-dev
 )
 

@@ -92,8 +92,12 @@ std::vector<KeyEvent> InputQueue::feed(ImGuiIO& io) {
     // and one key other than a modifier goes down a frame.
     if (std::find(changed_now.begin(), changed_now.end(), e.key) != changed_now.end()) break;
     if (e.down && !is_modifier(e.key) && (key_pressed || char_fed)) break;
+    // A modifier held for a key stays held in the frame that sees the key pressed (xdotool
+    // releases Ctrl before A, and the frame would see a plain A).
+    if (!e.down && is_modifier(e.key) && key_pressed) break;
     io.KeysDown[e.key] = e.down;
     update_modifiers(io);
+
     changed_now.push_back(e.key);
     if (e.down && !is_modifier(e.key)) {
       key_pressed = true;

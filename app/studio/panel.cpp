@@ -184,6 +184,7 @@ void StudioPanel::plan_section(StudioSession& session, PanelState& state) {
     ImGui::TextUnformatted(termination_text(best.termination).c_str());
     note(state, "termination");
     ImGui::Text("%s", best_start_text(plan->result.best_start, plan->result.starts.size(), plan->result.total_ms).c_str());
+    note(state, "best start");
     ImGui::Text("Table III:  Um = %.1f   Ua = %.1f", totals.Um, totals.Ua);
   } else {
     for (const char* line : {"no plan yet", "", "", "", ""}) ImGui::TextColored(kDimColour, "%s", line);
@@ -243,6 +244,7 @@ void StudioPanel::run_section(StudioSession& session, PanelState& state) {
   ImGui::BeginDisabled(mode != RunMode::kMpc);
   ImGui::SliderInt("steps##every", &next.run.replan_every, 1, 50);
   ImGui::EndDisabled();
+  note(state, "MPC steps");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("MPC re-plans every this many control steps");
   if (ImGui::Button(session.paused ? "Resume (space)" : "Pause (space)")) session.paused = !session.paused;
   note(state, "Pause");
@@ -264,10 +266,11 @@ void StudioPanel::run_section(StudioSession& session, PanelState& state) {
   const LiveSimulation& sim = session.sim();
   if (sim.started()) {
     const State x = sim.state();
-    ImGui::Text("t = %.2f s   theta %.3f rad   omega %.3f rad/s", sim.time(), x[kTheta], x[kOmega]);
+    ImGui::Text("theta %.3f rad   omega %.3f rad/s", x[kTheta], x[kOmega]);
   } else {
-    ImGui::TextColored(kDimColour, "t = -   (waiting for the first plan)");
+    ImGui::TextColored(kDimColour, "theta -   omega -   (no plan yet)");
   }
+  note(state, "state");
   ImGui::TextColored(kDimColour, "%s", state.selected.empty() ? "double-click the link, Ctrl+drag to push it"
                                                              : ("selected: " + state.selected + " (Ctrl+drag to push, Esc to clear)").c_str());
   if (!same_scenario(next, session.settings())) session.apply(next);
@@ -282,6 +285,7 @@ void StudioPanel::task_section(StudioSession& session, PanelState& state, Scenar
   radio("pneumatic", &next.actuators, ActuatorSet::kPneumaticOnly);
   ImGui::SameLine();
   radio("hybrid", &next.actuators, ActuatorSet::kHybrid);
+  note(state, "hybrid");
 
   ImGui::Text("start x0");
   ImGui::SameLine();
@@ -341,6 +345,7 @@ void StudioPanel::task_section(StudioSession& session, PanelState& state, Scenar
   if (ImGui::Checkbox("MuJoCo's Euler", &mujoco_scheme))
     next.scheme = mujoco_scheme ? DiscreteScheme::kMujocoEuler : DiscreteScheme::kExplicitEuler;
   ImGui::EndDisabled();
+  note(state, "MuJoCo's Euler");
 }
 
 void StudioPanel::cost_section(PanelState& state, Scenario& next) {

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -30,7 +31,7 @@ const std::map<std::string, Arity>& commands() {
       {"speed", {1, 1}},   {"loop", {1, 1}},     {"camera", {3, 3}},  {"show", {2, 2}},
       {"screenshot", {1, 1}}, {"record", {1, 1}}, {"save", {1, 1}},   {"load", {1, 1}},
       {"model", {1, 1}},   {"status", {1, 1}},   {"quit", {0, 0}},    {"click", {1, 100}},
-      {"key", {1, 1}},     {"type", {1, 1000}}};
+      {"key", {1, 1}},     {"type", {1, 1000}},  {"await", {1, 1}},   {"throttle", {1, 1}}};
   return table;
 }
 
@@ -226,6 +227,14 @@ void ScriptRunner::begin(const ScriptCommand& c, StudioSession& s, ScriptHost& h
     host.begin_play();
     play_until_ = std::chrono::steady_clock::now() +
                   std::chrono::microseconds(static_cast<long>(std::lround(seconds * 1e6)));
+  } else if (cmd == "await") {
+    host.begin_play();
+    await_path_ = arg(1);
+    play_until_ = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  } else if (cmd == "throttle") {
+    const double ms = num(1);
+    if (ms < 0 || ms > 2000) fail(c, "expected 0 to 2000 ms");
+    host.throttle(ms);
   } else if (cmd == "push") {
     if (!s.sim().started()) fail(c, "no trial is running yet (replan first)");
     s.sim().push(num(1), num(2));
@@ -326,6 +335,16 @@ bool ScriptRunner::finished(const ScriptCommand& c, StudioSession& s, ScriptHost
     if (std::chrono::steady_clock::now() < *play_until_) return false;
     play_until_.reset();
     return true;
+  }
+  if (cmd == "await") {
+    std::error_code ignored;
+    if (std::filesystem::exists(await_path_, ignored)) {
+      play_until_.reset();
+      return true;
+    }
+    if (std::chrono::steady_clock::now() < *play_until_) return false;
+    play_until_.reset();
+    fail(c, await_path_ + " did not appear within 60 s");
   }
   return true;
 }

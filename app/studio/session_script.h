@@ -16,6 +16,10 @@
 //   wait                        wait for every outstanding plan
 //   run SECONDS                 simulate deterministically (waits for every MPC re-plan)
 //   play SECONDS                run in real time for SECONDS of wall time (frames drawn)
+//   await FILE                  run in real time until FILE exists (at most 60 s): the
+//                               cue from a test that drives the window from outside
+//   throttle MS                 every frame of the window takes MS longer (a slow
+//                               machine, as when keys were lost); 0 ends it
 //   push TORQUE SECONDS         push the joint, as a Ctrl-drag would
 //   pause | resume | reset | step [N] | speed X | loop on|off
 //   camera AZIMUTH ELEVATION DISTANCE
@@ -94,6 +98,7 @@ class ScriptHost {
   virtual std::optional<std::pair<double, double>> locate(const std::string&) { return std::nullopt; }
   virtual bool key(const std::string&) { return false; }
   virtual void type(const std::string&) {}
+  virtual void throttle(double) {}
   // Where the named controls are (for `status`): {"NAME": [x0, y0, x1, y1], ...}.
   virtual nlohmann::json layout() { return nullptr; }
 };
@@ -107,7 +112,7 @@ class ScriptRunner {
   // time, or the host) or the script ends (or quits). Throws ScriptError.
   State tick(StudioSession& session, ScriptHost& host);
   // A `play` is running: the driver advances the session in real time and draws frames.
-  bool realtime() const { return play_until_.has_value(); }
+  bool realtime() const { return play_until_.has_value(); }  // `play` and `await`
   // Lockstep: the session is waiting for a planner (a driver without frames may block).
   bool waiting_for_planner() const { return waiting_for_planner_; }
   std::size_t position() const { return next_; }
@@ -127,6 +132,7 @@ class ScriptRunner {
   long steps_left_ = 0;
   std::optional<double> run_seconds_;
   std::optional<std::chrono::steady_clock::time_point> play_until_;
+  std::string await_path_;  // `await`: play_until_ is its deadline
 };
 
 }  // namespace has::studio

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include <cctype>
+#include <thread>
 #include <cfloat>
 
 #include "app/studio/key_chord.h"
@@ -13,11 +14,26 @@
 
 namespace has::studio {
 
+namespace {
+
+// The q-quantile of the frame times by the nearest rank (0 without frames).
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())));
+  const std::size_t k = std::clamp<std::size_t>(rank, 1, v.size()) - 1;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
 nlohmann::json FrameStats::to_json() const {
   return {{"frames", frames},
           {"seconds", seconds},
           {"fps", seconds > 0.0 ? (frames - 1) / seconds : 0.0},
-          {"worst_frame_ms", worst_frame_ms}};
+          {"worst_frame_ms", worst_frame_ms},
+          {"p50_ms", percentile(frame_ms, 0.50)},
+          {"p99_ms", percentile(frame_ms, 0.99)}};
 }
 
 StudioHost::StudioHost(StudioSession& session, StudioUi& ui, bool immediate,
@@ -35,6 +51,7 @@ void StudioHost::count_frame() {
     const double ms = std::chrono::duration<double, std::milli>(now - *last_frame_).count();
     play_stats_.seconds += ms / 1000.0;
     play_stats_.worst_frame_ms = std::max(play_stats_.worst_frame_ms, ms);
+    play_stats_.frame_ms.push_back(ms);
   }
   ++play_stats_.frames;
   last_frame_ = now;
@@ -55,6 +72,8 @@ void StudioHost::draw_frame(int fb_width, int fb_height) {
   state.offscreen = immediate_;
   state.recording = recorder_.active();
   state.recording_text = recorder_.status_text();
+  if (throttle_ms_ > 0.0 && !immediate_)
+    std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(throttle_ms_ * 1000.0)));
   if (new_frame_) new_frame_();
   feed_input();
   const PanelRequests requests = ui_.draw(session_, fb_width, fb_height);

@@ -12,6 +12,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/studio/input_queue.h"
 #include "app/studio/key_bindings.h"
@@ -26,6 +27,8 @@ struct FrameStats {
   long frames = 0;
   double seconds = 0.0;        // wall time from the first frame to the last
   double worst_frame_ms = 0.0;
+  std::vector<double> frame_ms;  // every frame time (one double a frame; a play is minutes at most)
+  // frames, seconds, fps, worst_frame_ms and the frame-time percentiles p50_ms, p99_ms.
   nlohmann::json to_json() const;
 };
 
@@ -69,6 +72,7 @@ class StudioHost final : public ScriptHost {
   bool show(const std::string& name, bool on) override;
   void camera(double azimuth, double elevation, double distance) override;
   void click(double x, double y) override;
+  void throttle(double ms) override { throttle_ms_ = ms; }
   std::optional<std::pair<double, double>> locate(const std::string& name) override;
   bool key(const std::string& chord) override;
   void type(const std::string& text) override;
@@ -94,6 +98,7 @@ class StudioHost final : public ScriptHost {
   std::function<void(KeyAction)> window_action_;
   InputQueue input_;
   std::optional<Click> click_;
+  double throttle_ms_ = 0.0;
   int fb_width_ = 0, fb_height_ = 0;
   std::optional<std::string> shot_;
   int shot_frames_left_ = 0;

@@ -10,10 +10,10 @@ StudioLayout compute_layout(float width, float height, bool show_plots, float li
   StudioLayout l;
   const float status_h = kStatusLines * line_height + 2.0f * padding;
   const float body_h = std::max(0.0f, height - status_h);
-  // The panel needs about 26 characters of label beside its fields; in font units, so
-  // a larger font (HiDPI) widens it. A third of a small window, at most 440 px at 1x.
+  // The panel needs about 45 characters on a line (the plan's readouts); in font units,
+  // so a larger font (HiDPI) widens it: 340 to 425 px at 1x, 30 % of the window between.
   const float em = line_height;
-  const float panel_w = std::round(std::min(std::clamp(0.3f * width, 17.0f * em, 25.0f * em), 0.45f * width));
+  const float panel_w = std::round(std::min(std::clamp(0.3f * width, 20.0f * em, 25.0f * em), 0.45f * width));
   // The plots: two rows of figures with titles and tick labels need about 11 lines.
   const float plots_h =
       show_plots ? std::round(std::min(std::clamp(0.34f * body_h, 11.0f * em, 19.0f * em), 0.5f * body_h)) : 0.0f;

@@ -24,15 +24,17 @@ constexpr double kMinTraceSegment = 0.002;  // m: a resting foot adds no segment
 constexpr int kGhostEverySteps = 10;  // a ghost per tenth of a second at dt = 0.01
 constexpr int kMaxGeoms = 4000;
 
-// The free camera that frames the ankle like the MJCF's "side" camera, a little closer.
+// The free camera that frames the ankle like the MJCF's "side" camera, aimed a little
+// low so the ankle sits in the upper part of the view, clear of the overlay's torque
+// bars along the bottom (down to the 1024x640 window).
 void frame_ankle(mjvCamera* cam) {
   cam->type = mjCAMERA_FREE;
   cam->lookat[0] = 0.0;
   cam->lookat[1] = 0.0;
-  cam->lookat[2] = 0.25;
+  cam->lookat[2] = 0.05;
   cam->azimuth = 90.0;
   cam->elevation = -5.0;
-  cam->distance = 3.7;
+  cam->distance = 4.0;
 }
 
 // Thinned evenly to at most n + 1 points, keeping the first and the last.

@@ -17,7 +17,7 @@ std::string termination_text(IlqgTermination t) { return std::string(to_string(t
 std::string best_start_text(const std::string& best, std::size_t starts, double total_ms) {
   if (starts <= 1) return "start: " + best;
   char text[64];
-  std::snprintf(text, sizeof text, " (%.1f ms): ", total_ms);
+  std::snprintf(text, sizeof text, " (%.0f ms): ", total_ms);
   return "best of " + count_text(static_cast<long>(starts), "start") + text + best;
 }
 

@@ -17,7 +17,7 @@ class StudioSession;
 std::string count_text(long n, const std::string& noun);
 // Why ILQG stopped, in full.
 std::string termination_text(IlqgTermination t);
-// "start: zero" for one start, "best of 4 starts (40.1 ms): zero" for several.
+// "start: zero" for one start, "best of 4 starts (40 ms): zero" for several.
 std::string best_start_text(const std::string& best, std::size_t starts, double total_ms);
 // "open loop", "feedback policy", "MPC".
 std::string run_mode_label(RunMode mode);

@@ -144,6 +144,17 @@ TEST(InputQueue, CtrlASelectsAllSoTypingReplacesTheField) {
   EXPECT_NE(all_at_once("100", burst), "80");
 }
 
+TEST(InputQueue, CtrlReleasedBeforeTheKeyStillModifiesIt) {
+  // As xdotool sends ctrl+a: Ctrl down, A down, Ctrl up, A up.
+  Burst burst;
+  burst.add(GLFW_KEY_LEFT_CONTROL, true, 0);
+  burst.add(GLFW_KEY_A, true, GLFW_MOD_CONTROL);
+  burst.add(GLFW_KEY_LEFT_CONTROL, false, GLFW_MOD_CONTROL);
+  burst.add(GLFW_KEY_A, false, 0);
+  burst.type("7");
+  EXPECT_EQ(through_queue("100", burst), "7");
+}
+
 TEST(InputQueue, CharactersKeepTheirPlaceAmongTheKeys) {
   // "ab", Backspace, "c": the Backspace deletes the b, not the c.
   Burst burst;

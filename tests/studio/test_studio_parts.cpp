@@ -70,9 +70,9 @@ TEST(Layout, RegionsTileTheWindowAndTheStatusBarKeepsItsHeight) {
     EXPECT_EQ(l.view.y1, l.plots.y0);
     EXPECT_EQ(l.plots.y1, l.status.y0);
     EXPECT_EQ(l.view.x1, w);
-    // The panel has room for a field and its label (17 lines of text wide), the plots
+    // The panel has room for a line of readouts (20 lines of text wide), the plots
     // for two rows of figures (11 lines), and the view keeps most of the rest.
-    EXPECT_GE(l.panel.width(), 17 * line) << w;
+    EXPECT_GE(l.panel.width(), 20 * line) << w;
     EXPECT_GE(l.plots.height(), 11 * line) << w;
     EXPECT_GE(l.view.height(), 0.4f * h) << w;
   }
@@ -106,7 +106,7 @@ TEST(PanelText, CountsAndReadoutsReadAsEnglish) {
   EXPECT_EQ(count_text(4, "start"), "4 starts");
   EXPECT_EQ(count_text(0, "re-plan"), "0 re-plans");
   EXPECT_EQ(best_start_text("zero", 1, 12.5), "start: zero");
-  EXPECT_EQ(best_start_text("co-contraction 0.25", 4, 40.06), "best of 4 starts (40.1 ms): co-contraction 0.25");
+  EXPECT_EQ(best_start_text("co-contraction 0.25", 4, 40.06), "best of 4 starts (40 ms): co-contraction 0.25");
   EXPECT_EQ(run_mode_label(RunMode::kOpenLoop), "open loop") << "not the file's \"open_loop\"";
   EXPECT_EQ(termination_text(IlqgTermination::kNoDescent), "no descent direction (local minimum)");
   EXPECT_EQ(rounded_horizon(1.234, 0.01), 1.23);

@@ -7,7 +7,8 @@
 //  - a Table I field and a Disturbance field apply a typed value when they lose focus;
 //  - the keys of simulate (Tab, Shift+Tab, F1, Esc, [ ], Ctrl+L), the speed keys' range,
 //    numbered screenshots with absolute paths;
-//  - at 1024x640 every control and status line fits inside the panel's width.
+//  - at 1024x640 every control and status line fits inside the panel's width;
+//  - keys typed with xdotool into the window under Xvfb at 3 fps all arrive.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/image_io.h"
+#include "render/video_writer.h"
 #include "scenario/scenario_json.h"
 #include "studio_test_support.h"
 
@@ -168,6 +170,40 @@ TEST(StudioUi, AtTheSmallestSupportedSizeEveryControlFitsThePanel) {
   for (auto it = named.begin(); it != named.end(); ++it)
     EXPECT_LE(it.value()[2].get<double>(), right) << it.key() << " is cut off at the panel's edge";
   EXPECT_EQ(s["layout"]["@status"][3], 640.0);
+}
+
+// The issue's own reproduction: keys typed with xdotool into the window under Xvfb while
+// every frame takes 300 ms (about 3 fps). ImGui 1.86 fed straight from GLFW lost
+// Ctrl+A and most Backspaces there; through the queue every key arrives.
+TEST(StudioUi, KeysTypedWithXdotoolAtThreeFramesASecondAreAllApplied) {
+  ASSERT_FALSE(find_on_path("xvfb-run").empty()) << "xvfb-run is not installed (scripts/setup.sh installs xvfb)";
+  ASSERT_FALSE(find_on_path("xdotool").empty()) << "xdotool is not installed (scripts/setup.sh installs it)";
+  TempFolder tmp;
+  const std::string sections = "replan\nshow plan off\nshow run off\nshow task off\nshow cost off\nshow plant on\n";
+  // Where the field is: the window's layout is the headless one at the same size.
+  ASSERT_EQ(run_script(tmp, sections + "status where.json\nquit\n").exit_code, 0);
+  const json field = status_of(tmp, "where.json")["layout"]["plant alpha"];
+  const int x = static_cast<int>((field[0].get<double>() + field[2].get<double>()) / 2);
+  const int y = static_cast<int>((field[1].get<double>() + field[3].get<double>()) / 2);
+  const std::string script = tmp / "window.txt", ready = tmp / "ready.json", typed = tmp / "typed.flag";
+  write_text(script, sections + "throttle 300\nstatus " + ready + "\nawait " + typed + "\nthrottle 0\nstatus " +
+                         tmp / "typed.json" + "\nquit\n");
+  // In one X session: the studio, then (once it is ready) the keys, then the cue.
+  const std::string keys =
+      "for i in $(seq 600); do [ -f " + quoted(ready) + " ] && break; sleep 0.1; done; "
+      "xdotool mousemove " + std::to_string(x) + " " + std::to_string(y) + " click 1; sleep 1; "
+      "xdotool key --delay 15 ctrl+a; xdotool type --delay 15 12345678; "
+      "xdotool key --delay 15 BackSpace BackSpace BackSpace BackSpace BackSpace Return; touch " + quoted(typed);
+  const std::string inner = quoted(HAS_STUDIO_EXE) + " studio " + quoted(settings_file(tmp)) + " --script " +
+                            quoted(script) + " & pid=$!; " + keys + "; wait $pid";
+  const std::string out = tmp / "out.txt";
+  const std::string command = "xvfb-run -a -s '-screen 0 1280x800x24' sh -c " + quoted(inner) + " > " + quoted(out) +
+                              " 2>&1 </dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(out);
+  const json s = status_of(tmp, "typed.json");
+  EXPECT_EQ(s["settings"]["plant"]["alpha"], 123.0) << "Ctrl+A, 12345678, five Backspaces, Enter: " << s["settings"];
+  EXPECT_EQ(s["error"], "");
+  EXPECT_LT(s["frames"]["fps"].get<double>(), 5.0) << "the keys came at a low frame rate";
 }
 
 }  // namespace
