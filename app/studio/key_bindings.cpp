@@ -11,9 +11,9 @@
 namespace has::studio {
 namespace {
 
-std::string speed_text() {
+std::string speed_text(const char* verb) {
   char text[96];
-  std::snprintf(text, sizeof text, "double / halve the simulation speed (%gx to %gx, as the speed slider)",
+  std::snprintf(text, sizeof text, "%s the simulation speed (%gx to %gx, the speed slider's range)", verb,
                 kMinSpeed, kMaxSpeed);
   return text;
 }
@@ -21,7 +21,7 @@ std::string speed_text() {
 }  // namespace
 
 const std::vector<Binding>& bindings() {
-  static const std::string speed = speed_text();
+  static const std::string faster = speed_text("double"), slower = speed_text("halve");
   static const std::vector<Binding> list = {
       {KeyAction::kNone, "left drag", "rotate the camera (with Shift: about the vertical)", {}},
       {KeyAction::kNone, "right drag", "pan the camera (with Shift: horizontally)", {}},
@@ -34,14 +34,14 @@ const std::vector<Binding>& bindings() {
       {KeyAction::kReset, "Backspace", "reset the trial to its start", {GLFW_KEY_BACKSPACE}},
       {KeyAction::kStep, "right arrow", "one control step (while paused)", {GLFW_KEY_RIGHT}},
       {KeyAction::kReplan, "R", "re-plan now", {GLFW_KEY_R}},
-      {KeyAction::kFaster, "+", speed.c_str(), {GLFW_KEY_EQUAL, GLFW_KEY_KP_ADD}},
-      {KeyAction::kFaster, "+", speed.c_str(), {GLFW_KEY_EQUAL}, kModShift},
-      {KeyAction::kSlower, "-", "halve the simulation speed", {GLFW_KEY_MINUS, GLFW_KEY_KP_SUBTRACT}},
+      {KeyAction::kFaster, "+", faster.c_str(), {GLFW_KEY_EQUAL, GLFW_KEY_KP_ADD}},
+      {KeyAction::kFaster, "+", faster.c_str(), {GLFW_KEY_EQUAL}, kModShift},
+      {KeyAction::kSlower, "-", slower.c_str(), {GLFW_KEY_MINUS, GLFW_KEY_KP_SUBTRACT}},
       {KeyAction::kScreenshot, "F12", "screenshot, numbered (studio-0001.png, ...; the name in Files)", {GLFW_KEY_F12}},
       {KeyAction::kHelp, "F1", "show / hide this list of keys and mouse actions", {GLFW_KEY_F1}},
       {KeyAction::kTogglePanel, "Tab", "hide / show the control panel", {GLFW_KEY_TAB}},
       {KeyAction::kTogglePlots, "Shift+Tab", "hide / show the plots", {GLFW_KEY_TAB}, kModShift},
-      {KeyAction::kClearSelection, "Esc", "clear the selection", {GLFW_KEY_ESCAPE}},
+      {KeyAction::kClearSelection, "Esc", "clear the selection (and close this list)", {GLFW_KEY_ESCAPE}},
       {KeyAction::kPreviousCamera, "[", "previous camera (the free camera, then the MJCF's cameras)", {GLFW_KEY_LEFT_BRACKET}},
       {KeyAction::kNextCamera, "]", "next camera", {GLFW_KEY_RIGHT_BRACKET}},
       {KeyAction::kFullscreen, "F5", "fullscreen / window", {GLFW_KEY_F5}},

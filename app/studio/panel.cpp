@@ -246,16 +246,23 @@ void StudioPanel::run_section(StudioSession& session, PanelState& state) {
   ImGui::EndDisabled();
   note(state, "MPC steps");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("MPC re-plans every this many control steps");
-  if (ImGui::Button(session.paused ? "Resume (space)" : "Pause (space)")) session.paused = !session.paused;
+  // One size for Pause and Resume, so that the buttons after it stay where they were.
+  const float pause_w = ImGui::CalcTextSize("Resume").x + 2.0f * ImGui::GetStyle().FramePadding.x;
+  if (ImGui::Button(session.paused ? "Resume###pause" : "Pause###pause", ImVec2(pause_w, 0)))
+    session.paused = !session.paused;
   note(state, "Pause");
+  tooltip("space");
   ImGui::SameLine();
-  if (ImGui::Button("Reset (bksp)")) session.reset();
+  if (ImGui::Button("Reset")) session.reset();
   note(state, "Reset");
+  tooltip("Backspace: the trial from x0 again");
   ImGui::SameLine();
-  if (ImGui::Button("Step (->)")) session.step_once();
+  if (ImGui::Button("Step")) session.step_once();
   note(state, "Step");
+  tooltip("right arrow: one control step (while paused)");
   ImGui::SameLine();
   ImGui::Checkbox("loop", &session.loop);
+  note(state, "loop");
   const double lo = kMinSpeed, hi = kMaxSpeed;
   ImGui::SliderScalar("speed (+/-)", ImGuiDataType_Double, &session.speed, &lo, &hi, "%.3gx",
                       ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);

@@ -121,7 +121,9 @@ void plot(const char* id, ImVec2 size, const PlotAxes& axes, const std::vector<P
     dl->AddText(ImVec2(x - font * 0.6f, a1.y + 2.0f), text, label);
   }
   dl->AddRect(a0, a1, IM_COL32(140, 140, 150, 160));
+  dl->PushClipRect(p0, p1, true);  // a long title is cut at the plot's edge, not drawn over the next
   dl->AddText(ImVec2(a0.x + 2.0f, p0.y + 2.0f), text, axes.title.c_str());
+  dl->PopClipRect();
   if (!axes.x_label.empty()) {
     const ImVec2 size = ImGui::CalcTextSize(axes.x_label.c_str());
     // Inside the plot area, bottom right, clear of the tick labels and the title.
@@ -150,18 +152,29 @@ void plot(const char* id, ImVec2 size, const PlotAxes& axes, const std::vector<P
   }
   dl->PopClipRect();
 
-  // Legend: inside the plot area, top right, on a dark band so the lines stay legible.
-  float width = 0.0f;
-  for (const PlotSeries& it : series)
-    if (!it.label.empty()) width += ImGui::CalcTextSize(it.label.c_str()).x + 8.0f;
-  if (width > 0.0f) {
-    float x = a1.x - width - 2.0f;
-    dl->AddRectFilled(ImVec2(x - 2.0f, a0.y + 1.0f), ImVec2(a1.x - 1.0f, a0.y + font + 3.0f),
-                      IM_COL32(20, 22, 28, 200));
-    for (const PlotSeries& it : series) {
-      if (it.label.empty()) continue;
-      dl->AddText(ImVec2(x + 2.0f, a0.y + 2.0f), it.colour, it.label.c_str());
-      x += ImGui::CalcTextSize(it.label.c_str()).x + 8.0f;
+  // Legend: inside the plot area, top right, on a dark band so the lines stay legible;
+  // in as many rows as the plot's width needs.
+  std::vector<std::vector<const PlotSeries*>> rows(1);
+  std::vector<float> widths(1, 0.0f);
+  const float room = a1.x - a0.x - 4.0f;
+  for (const PlotSeries& it : series) {
+    if (it.label.empty()) continue;
+    const float w = ImGui::CalcTextSize(it.label.c_str()).x + 8.0f;
+    if (!rows.back().empty() && widths.back() + w > room) {
+      rows.emplace_back();
+      widths.push_back(0.0f);
+    }
+    rows.back().push_back(&it);
+    widths.back() += w;
+  }
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (rows[r].empty()) continue;
+    float x = a1.x - widths[r] - 2.0f;
+    const float y = a0.y + 2.0f + static_cast<float>(r) * (font + 2.0f);
+    dl->AddRectFilled(ImVec2(x - 2.0f, y - 1.0f), ImVec2(a1.x - 1.0f, y + font + 1.0f), IM_COL32(20, 22, 28, 200));
+    for (const PlotSeries* it : rows[r]) {
+      dl->AddText(ImVec2(x + 2.0f, y), it->colour, it->label.c_str());
+      x += ImGui::CalcTextSize(it->label.c_str()).x + 8.0f;
     }
   }
 }

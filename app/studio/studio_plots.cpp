@@ -164,13 +164,13 @@ void StudioPlots::draw(const StudioSession& session, ImVec2 pos, ImVec2 size) {
   course("##tau", "torque [N m]", kTorqueScale,
          {series("", plan.t, plan.tau_a, faded(kMuscleColour), 1.2f), series("", plan.t, plan.tau_m, faded(kMotorColour), 1.2f),
           series("tau_a", run.t, run.tau_a, kMuscleColour, 2.0f), series("tau_m", run.t, run.tau_m, kMotorColour, 2.0f)});
-  course("##vm", "vm (motor)", control_scale(box, kMotor), planned_and_run(plan.vm, mpc.vm, run.vm));
+  course("##vm", "motor vm", control_scale(box, kMotor), planned_and_run(plan.vm, mpc.vm, run.vm));
   ImGui::SameLine();
-  course("##vv", "vv1, vv2 (valves)", control_scale(box, kValve1),
+  course("##vv", "valves", control_scale(box, kValve1),
          {series("", plan.t, plan.vv1, faded(kMuscleColour), 1.2f), series("", plan.t, plan.vv2, faded(kMuscle2Colour), 1.2f),
           series("vv1", run.t, run.vv1, kMuscleColour, 2.0f), series("vv2", run.t, run.vv2, kMuscle2Colour, 2.0f)});
   ImGui::SameLine();
-  course("##p", "P1, P2 (pressures)", kPressureScale,
+  course("##p", "pressures", kPressureScale,
          {series("", plan.t, plan.p1, faded(kMuscleColour), 1.2f), series("", plan.t, plan.p2, faded(kMuscle2Colour), 1.2f),
           series("P1", run.t, run.p1, kMuscleColour, 2.0f), series("P2", run.t, run.p2, kMuscle2Colour, 2.0f)});
   ImGui::EndGroup();
@@ -198,7 +198,7 @@ void StudioPlots::draw(const StudioSession& session, ImVec2 pos, ImVec2 size) {
     markers.push_back({x[kTheta], x[kOmega], kExecuted, 4.0f});
   }
   PlotAxes axes;
-  axes.title = "phase plane: omega over theta";
+  axes.title = "phase plane (theta, omega)";
   plot("##phase", ImVec2(phase_w, avail.y), axes, phase, markers);
   ImGui::End();
 }
