@@ -32,6 +32,7 @@ add_library(has_studio STATIC
   panel.cpp
   plot_widget.cpp
   recorder.cpp
+  session_file.cpp
   status_bar.cpp
   studio_headless.cpp
   studio_host.cpp

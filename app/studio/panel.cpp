@@ -86,6 +86,13 @@ std::optional<double> parse_number(const std::string& text) {
 
 }  // namespace
 
+void remember_file(PanelState& state, const std::string& path, bool session) {
+  const std::string full = absolute_path(path);
+  std::erase_if(state.recent, [&](const RecentFile& f) { return f.path == full; });
+  state.recent.insert(state.recent.begin(), RecentFile{full, session});
+  if (state.recent.size() > 8) state.recent.resize(8);
+}
+
 PanelRequests StudioPanel::draw(StudioSession& session, PanelState& state, ImVec2 pos, ImVec2 size) {
   PanelRequests requests;
   if (base_generation_ != session.model_generation()) {
@@ -346,10 +353,9 @@ void StudioPanel::task_section(StudioSession& session, PanelState& state, Scenar
   if (radio("analytic", &next.backend, Backend::kAnalytic)) next.scheme = DiscreteScheme::kExplicitEuler;
   ImGui::SameLine();
   if (radio("mujoco", &next.backend, Backend::kMujoco)) next.scheme = DiscreteScheme::kMujocoEuler;
-  ImGui::SameLine();
   bool mujoco_scheme = next.scheme == DiscreteScheme::kMujocoEuler;
   ImGui::BeginDisabled(next.backend != Backend::kAnalytic);
-  if (ImGui::Checkbox("MuJoCo's Euler", &mujoco_scheme))
+  if (ImGui::Checkbox("analytic with MuJoCo's Euler scheme", &mujoco_scheme))
     next.scheme = mujoco_scheme ? DiscreteScheme::kMujocoEuler : DiscreteScheme::kExplicitEuler;
   ImGui::EndDisabled();
   note(state, "MuJoCo's Euler");
@@ -426,12 +432,37 @@ void StudioPanel::files_section(StudioSession& session, PanelState& state, Panel
   const float button_w = ImGui::CalcTextSize("Screenshot").x + 2.0f * ImGui::GetStyle().FramePadding.x;
   ImGui::InputText("##settings", &state.settings_path);
   note(state, "settings path");
+  tooltip("settings: a scenario file (plan, record and screenshot read it)");
   ImGui::SameLine();
-  if (ImGui::Button("Save")) session.save_settings(state.settings_path);
+  if (ImGui::Button("Save")) {
+    if (session.save_settings(state.settings_path)) remember_file(state, state.settings_path, false);
+  }
   note(state, "Save");
   ImGui::SameLine();
-  if (ImGui::Button("Load")) session.load_settings(state.settings_path);
+  if (ImGui::Button("Load")) {
+    if (session.load_settings(state.settings_path)) remember_file(state, state.settings_path, false);
+  }
   note(state, "Load");
+  ImGui::InputText("##session", &state.session_path);
+  note(state, "session path");
+  tooltip("the whole session: the settings, planner options, speed,\nview, overlay and camera");
+  ImGui::SameLine();
+  if (ImGui::Button("Save##session")) requests.save_session = state.session_path;
+  note(state, "Save session");
+  ImGui::SameLine();
+  if (ImGui::Button("Load##session")) requests.load_session = state.session_path;
+  note(state, "Load session");
+  ImGui::SameLine();
+  ImGui::TextColored(kDimColour, "session");
+  if (ImGui::BeginCombo("recent", state.recent.empty() ? "(none yet)" : state.recent.front().path.c_str())) {
+    for (const RecentFile& f : state.recent) {
+      // Into the field of its kind, to load (or save over) from there.
+      if (ImGui::Selectable((std::string(f.session ? "session: " : "settings: ") + f.path).c_str()))
+        (f.session ? state.session_path : state.settings_path) = f.path;
+    }
+    ImGui::EndCombo();
+  }
+  note(state, "recent");
   ImGui::InputText("##mjcf", &state.model_path);
   note(state, "model path");
   ImGui::SameLine();
@@ -454,6 +485,9 @@ void StudioPanel::files_section(StudioSession& session, PanelState& state, Panel
     else requests.record_start = next_numbered_path(state.video_path);
   }
   note(state, "Record");
+  if (ImGui::Button("Export the trial as CSV")) session.export_trial_csv(next_numbered_path(state.csv_path));
+  note(state, "Export CSV");
+  tooltip("t, the state, the control applied, the torques and the disturbance\nof every step so far, as `record` writes them (studio-0001.csv, ...)");
 }
 
 void StudioPanel::view_section(PanelState& state) {

@@ -16,6 +16,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <imgui.h>
 
@@ -25,12 +26,20 @@
 
 namespace has::studio {
 
+struct RecentFile {
+  std::string path;  // absolute
+  bool session = false;  // a session file (else a settings file)
+};
+
 // What the panel shows and edits besides the session.
 struct PanelState {
   std::string settings_path = "studio_settings.json";
   std::string model_path;
   std::string screenshot_path = "studio.png";  // a base: pictures are studio-0001.png, ...
   std::string video_path = "studio.mp4";       // likewise studio-0001.mp4, ...
+  std::string csv_path = "studio.csv";         // the trial as CSV: studio-0001.csv, ...
+  std::string session_path = "studio_session.json";
+  std::vector<RecentFile> recent;              // settings and session files, newest first
   bool recording = false;
   std::string recording_text;  // e.g. "recording /abs/studio-0001.mp4: 42 frames"
   double fps = 0.0;            // of the render loop, measured by the driver
@@ -52,10 +61,14 @@ struct PanelState {
 
 // What the panel asks of the driver (it owns the pixels).
 struct PanelRequests {
+  std::optional<std::string> save_session, load_session;
   std::optional<std::string> screenshot;
   std::optional<std::string> record_start;
   bool record_stop = false;
 };
+
+// Puts `path` first in the recent files (absolute, at most 8, no repeats).
+void remember_file(PanelState& state, const std::string& path, bool session);
 
 class StudioPanel {
  public:

@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <thread>
 
+#include "app/output_files.h"
 #include "app/planning.h"
+#include "app/trajectory_csv.h"
 #include "scenario/scenario_json.h"
 
 namespace has::studio {
@@ -108,7 +110,7 @@ bool StudioSession::load_settings(const std::string& path) {
     error_ = std::string("settings not loaded: ") + e.what();
     return false;
   }
-  message_ = "loaded settings " + absolute_path(path);
+  set_message("loaded settings " + absolute_path(path));
   return true;
 }
 
@@ -119,7 +121,7 @@ bool StudioSession::save_settings(const std::string& path) {
     error_ = std::string("settings not saved: ") + e.what();
     return false;
   }
-  message_ = "saved settings " + absolute_path(path);
+  set_message("saved settings " + absolute_path(path));
   return true;
 }
 
@@ -134,7 +136,25 @@ bool StudioSession::open_model(const std::string& path) {
   Scenario next = settings_;
   next.model = path;
   if (!apply_with_model(next, std::move(loaded))) return false;
-  message_ = "opened model " + absolute_path(path);
+  set_message("opened model " + absolute_path(path));
+  return true;
+}
+
+bool StudioSession::export_trial_csv(const std::string& path) {
+  if (!sim_.started() || sim_.history().empty()) {
+    error_ = "trial not exported: nothing has run yet";
+    return false;
+  }
+  std::vector<TrajectoryRow> rows;
+  rows.reserve(sim_.history().size());
+  for (const ExecutedStep& s : sim_.history()) rows.push_back({s.t, s.x, s.u, s.torques, s.disturbance});
+  try {
+    write_file_atomically(path, trajectory_csv(rows, true));
+  } catch (const std::exception& e) {
+    error_ = std::string("trial not exported: ") + e.what();
+    return false;
+  }
+  set_message("wrote " + absolute_path(path) + " (" + std::to_string(rows.size()) + " steps of the trial)");
   return true;
 }
 

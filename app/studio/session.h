@@ -49,6 +49,10 @@ class StudioSession {
   bool apply(const Scenario& next);
   bool load_settings(const std::string& path);
   bool save_settings(const std::string& path);
+  // The trial so far as CSV (app/trajectory_csv.h, the columns of `record`'s: t, the
+  // state, the control applied, the torques, the disturbance); false and error() when
+  // there is no trial yet or the file cannot be written.
+  bool export_trial_csv(const std::string& path);
   // Another MJCF (the panel's path field, drag and drop, the script's `model`).
   bool open_model(const std::string& path);
   const PlannerOptions& planner_options() const { return options_; }
@@ -109,7 +113,11 @@ class StudioSession {
   const std::string& error() const { return error_; }
   const std::string& message() const { return message_; }
   void set_error(const std::string& text) { error_ = text; }
-  void set_message(const std::string& text) { message_ = text; }
+  // The newest wins: a message (a success) replaces the error shown before it.
+  void set_message(const std::string& text) {
+    message_ = text;
+    error_.clear();
+  }
   void clear_error() { error_.clear(); }
 
  private:

@@ -31,7 +31,8 @@ const std::map<std::string, Arity>& commands() {
       {"speed", {1, 1}},   {"loop", {1, 1}},     {"camera", {3, 3}},  {"show", {2, 2}},
       {"screenshot", {1, 1}}, {"record", {1, 1}}, {"save", {1, 1}},   {"load", {1, 1}},
       {"model", {1, 1}},   {"status", {1, 1}},   {"quit", {0, 0}},    {"click", {1, 100}},
-      {"key", {1, 1}},     {"type", {1, 1000}},  {"await", {1, 1}},   {"throttle", {1, 1}}};
+      {"key", {1, 1}},     {"type", {1, 1000}},  {"await", {1, 1}},   {"throttle", {1, 1}},
+      {"save_session", {1, 1}}, {"load_session", {1, 1}}, {"export", {1, 1}}};
   return table;
 }
 
@@ -285,6 +286,12 @@ void ScriptRunner::begin(const ScriptCommand& c, StudioSession& s, ScriptHost& h
     s.save_settings(arg(1));
   } else if (cmd == "load") {
     s.load_settings(arg(1));
+  } else if (cmd == "save_session") {
+    host.save_session(arg(1));
+  } else if (cmd == "load_session") {
+    host.load_session(arg(1));
+  } else if (cmd == "export") {
+    s.export_trial_csv(arg(1));
   } else if (cmd == "model") {
     s.open_model(arg(1));
   } else if (cmd == "status") {

@@ -32,6 +32,8 @@
 //   compare on|off              keep the overlay of the three sets planned (as the panel)
 //   screenshot FILE.png | record FILE.mp4 | record stop
 //   save FILE.json | load FILE.json | model FILE.xml | status FILE.json
+//   save_session FILE.json | load_session FILE.json   the whole session (session_file.h)
+//   export FILE.csv             the trial so far as CSV
 //   quit
 //
 // A line the studio cannot understand (unknown command, wrong arguments, a value the
@@ -99,6 +101,9 @@ class ScriptHost {
   virtual bool key(const std::string&) { return false; }
   virtual void type(const std::string&) {}
   virtual void throttle(double) {}
+  // The whole session (session_file.h); a failure goes to the session's error().
+  virtual void save_session(const std::string&) {}
+  virtual void load_session(const std::string&) {}
   // Where the named controls are (for `status`): {"NAME": [x0, y0, x1, y1], ...}.
   virtual nlohmann::json layout() { return nullptr; }
 };

@@ -80,7 +80,8 @@ json session_status(const StudioSession& s) {
     if (const auto p = s.comparison().plan(i)) entry["plan"] = plan_json(*p);
     comparison.push_back(entry);
   }
-  status["comparison"] = {{"requested", s.comparison().requested()},
+  status["comparison"] = {{"overlay", s.overlay_sets},
+                          {"requested", s.comparison().requested()},
                           {"complete", s.comparison().complete()},
                           {"rounds", s.comparison_rounds()},
                           {"sets", comparison}};

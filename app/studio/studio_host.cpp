@@ -5,16 +5,29 @@
 #include <exception>
 
 #include <cctype>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <thread>
 #include <cfloat>
 
+#include "app/output_files.h"
 #include "app/studio/key_chord.h"
+#include "app/studio/session_file.h"
 #include "app/studio/numbered_path.h"
 #include "render/image_io.h"
 
 namespace has::studio {
 
 namespace {
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(absolute_path(path) + ": cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 // The q-quantile of the frame times by the nearest rank (0 without frames).
 double percentile(std::vector<double> v, double q) {
@@ -100,6 +113,8 @@ void StudioHost::draw_frame(int fb_width, int fb_height) {
     }
   }
   // The panel's requests are carried out at the next frame, like the keys'.
+  if (requests.save_session) save_session(*requests.save_session);
+  if (requests.load_session) load_session(*requests.load_session);
   if (requests.screenshot) screenshot(*requests.screenshot);
   if (requests.record_start) record_start(*requests.record_start);
   if (requests.record_stop) record_stop();
@@ -214,9 +229,62 @@ nlohmann::json StudioHost::layout() {
   for (const auto& [name, r] : {std::pair{"@view", l.view}, {"@plots", l.plots}, {"@status", l.status}})
     out[name] = {r.x0, r.y0, r.x1, r.y1};
   const PanelState& state = ui_.state();
-  out["@shown"] = {{"panel", state.show_panel}, {"plots", state.show_plots}, {"help", state.show_help},
-                   {"camera", state.camera_name}, {"selected", state.selected}};
+  const CameraPose pose = ui_.view().camera_pose();
+  out["@shown"] = {{"panel", state.show_panel},      {"plots", state.show_plots}, {"help", state.show_help},
+                   {"camera", state.camera_name},    {"selected", state.selected}, {"ghosts", state.view.ghosts},
+                   {"trace", state.view.trace},      {"overlay", state.view.overlay},
+                   {"camera_pose", {pose.azimuth, pose.elevation, pose.distance}}};
   return out;
+}
+
+void StudioHost::save_session(const std::string& path) {
+  const PanelState& state = ui_.state();
+  SessionFile f;
+  f.scenario = session_.settings();
+  f.planner = session_.planner_options();
+  f.speed = session_.speed;
+  f.loop = session_.loop;
+  f.paused = session_.paused;
+  f.view = state.view;
+  f.show_plots = state.show_plots;
+  f.show_panel = state.show_panel;
+  f.overlay_sets = session_.overlay_sets;
+  f.camera = ui_.view().camera_pose();
+  try {
+    write_file_atomically(path, session_file_json(f));
+  } catch (const std::exception& e) {
+    session_.set_error(std::string("session not saved: ") + e.what());
+    return;
+  }
+  remember_file(ui_.state(), path, true);
+  session_.set_message("saved the session " + absolute_path(path));
+}
+
+void StudioHost::load_session(const std::string& path) {
+  SessionFile f;
+  try {
+    f = parse_session_file(read_text_file(path), absolute_path(path));
+  } catch (const std::exception& e) {
+    session_.set_error(std::string("session not loaded (nothing changed): ") + e.what());
+    return;
+  }
+  // The settings first: if they are refused, nothing else changes either.
+  if (!session_.apply(f.scenario)) {
+    session_.set_error("session " + absolute_path(path) + " not loaded (nothing changed): " + session_.error());
+    return;
+  }
+  session_.set_planner_options(f.planner);
+  session_.speed = f.speed;
+  session_.loop = f.loop;
+  session_.paused = f.paused;
+  session_.set_overlay_sets(f.overlay_sets);
+  PanelState& state = ui_.state();
+  state.view = f.view;
+  state.show_plots = f.show_plots;
+  state.show_panel = f.show_panel;
+  ui_.view().set_camera_pose(f.camera);
+  remember_file(state, path, true);
+  session_.set_message("loaded the session " + absolute_path(path));
 }
 
 void StudioHost::capture(const std::string& path) {

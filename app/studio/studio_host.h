@@ -73,6 +73,8 @@ class StudioHost final : public ScriptHost {
   void camera(double azimuth, double elevation, double distance) override;
   void click(double x, double y) override;
   void throttle(double ms) override { throttle_ms_ = ms; }
+  void save_session(const std::string& path) override;
+  void load_session(const std::string& path) override;
   std::optional<std::pair<double, double>> locate(const std::string& name) override;
   bool key(const std::string& chord) override;
   void type(const std::string& text) override;

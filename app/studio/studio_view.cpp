@@ -28,13 +28,12 @@ constexpr int kMaxGeoms = 4000;
 // low so the ankle sits in the upper part of the view, clear of the overlay's torque
 // bars along the bottom (down to the 1024x640 window).
 void frame_ankle(mjvCamera* cam) {
+  const CameraPose home;  // its defaults are this framing
   cam->type = mjCAMERA_FREE;
-  cam->lookat[0] = 0.0;
-  cam->lookat[1] = 0.0;
-  cam->lookat[2] = 0.05;
-  cam->azimuth = 90.0;
-  cam->elevation = -5.0;
-  cam->distance = 4.0;
+  for (int k = 0; k < 3; ++k) cam->lookat[k] = home.lookat[k];
+  cam->azimuth = home.azimuth;
+  cam->elevation = home.elevation;
+  cam->distance = home.distance;
 }
 
 // Thinned evenly to at most n + 1 points, keeping the first and the last.
@@ -340,6 +339,27 @@ std::string StudioView::camera_name() const {
   if (camera_index_ < 0 || !model_) return "free camera";
   const char* name = mj_id2name(model_.get(), mjOBJ_CAMERA, camera_index_);
   return std::string("camera ") + (name ? name : std::to_string(camera_index_));
+}
+
+CameraPose StudioView::camera_pose() const {
+  CameraPose p;
+  p.camera = camera_index_;
+  p.azimuth = camera_.azimuth;
+  p.elevation = camera_.elevation;
+  p.distance = camera_.distance;
+  for (int k = 0; k < 3; ++k) p.lookat[k] = camera_.lookat[k];
+  return p;
+}
+
+void StudioView::set_camera_pose(const CameraPose& pose) {
+  camera_.azimuth = pose.azimuth;
+  camera_.elevation = pose.elevation;
+  camera_.distance = std::max(0.1, pose.distance);
+  for (int k = 0; k < 3; ++k) camera_.lookat[k] = pose.lookat[k];
+  const bool fixed = model_ && pose.camera >= 0 && pose.camera < model_->ncam;
+  camera_index_ = fixed ? pose.camera : -1;
+  camera_.type = fixed ? mjCAMERA_FIXED : mjCAMERA_FREE;
+  if (fixed) camera_.fixedcamid = pose.camera;
 }
 
 void StudioView::clear_selection() {

@@ -23,6 +23,15 @@
 
 namespace has::studio {
 
+// Where the view looks from: the MJCF camera `camera` (-1: the free camera, placed by
+// the rest). The defaults frame the ankle like the MJCF's "side" camera, aimed a little
+// low so that it sits clear of the overlay's torque bars (down to 1024x640).
+struct CameraPose {
+  int camera = -1;
+  double azimuth = 90.0, elevation = -5.0, distance = 4.0;
+  double lookat[3] = {0.0, 0.0, 0.05};
+};
+
 struct ViewOptions {
   bool ghosts = true;
   bool trace = true;
@@ -66,6 +75,8 @@ class StudioView {
   void cycle_camera(int step);
   std::string camera_name() const;  // "free camera" or "camera NAME"
   void clear_selection();           // Esc
+  CameraPose camera_pose() const;
+  void set_camera_pose(const CameraPose& pose);  // an MJCF camera the model lacks: the free one
 
   const mjrContext& context() const { return con_; }
 

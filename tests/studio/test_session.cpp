@@ -295,3 +295,36 @@ TEST(Session, AnInvalidEditIsRefused) {
 
 }  // namespace
 }  // namespace has::studio
+
+namespace has::studio {
+namespace {
+
+// Issue 10, item 8: the three-set overlay was dropped at every re-plan. While it is on,
+// a change of the task clears it and plans it again, for the new task.
+TEST(Session, TheThreeSetOverlayIsPlannedAgainAfterAChangeWhileOn) {
+  StudioSession s(test::short_case(1));
+  s.set_overlay_sets(true);
+  ASSERT_TRUE(test::settle(s, true));
+  const std::shared_ptr<const PublishedPlan> before = s.comparison().plan(0);
+  ASSERT_TRUE(before);
+  Scenario next = s.settings();
+  next.Wx[kTheta] = 37.0;  // distinct from the paper's 100
+  ASSERT_TRUE(s.apply(next));
+  s.poll();
+  EXPECT_TRUE(s.comparison().requested()) << "re-posted at once, not dropped";
+  ASSERT_TRUE(test::settle(s, true));
+  for (int i = 0; i < 3; ++i) {
+    const auto p = s.comparison().plan(i);
+    ASSERT_TRUE(p) << i;
+    EXPECT_EQ(p->request.problem.cost.Wx[kTheta], 37.0) << "set " << i << " was planned for the new weights";
+  }
+  EXPECT_GT(s.comparison().plan(0)->request_id, before->request_id);
+  s.set_overlay_sets(false);
+  EXPECT_FALSE(s.comparison().requested());
+  ASSERT_TRUE(s.apply(s.settings()));
+  s.poll();
+  EXPECT_FALSE(s.comparison().requested()) << "off stays off";
+}
+
+}  // namespace
+}  // namespace has::studio

@@ -172,6 +172,70 @@ TEST(StudioUi, AtTheSmallestSupportedSizeEveryControlFitsThePanel) {
   EXPECT_EQ(s["layout"]["@status"][3], 640.0);
 }
 
+TEST(StudioUi, ASessionFileKeepsTheWholeSessionAndABadOneChangesNothing) {
+  TempFolder tmp;
+  write_text(tmp / "v2.json", R"({"studio_session": 2, "scenario": {}})");
+  write_text(tmp / "turbo.json", R"({"studio_session": 1, "scenario": {}, "planner": {"turbo": true}})");
+  write_text(tmp / "bad_wx.json", R"({"studio_session": 1, "scenario": {"Wx": [1, 2]}})");
+  write_text(tmp / "cut.json", R"({"studio_session": 1, "scen)");
+  std::string script =
+      "preset case1\nset Wx 50 20 0 0 0\nspeed 0.25\nloop off\npause\nplanner escape off\nplanner iterations 40\n"
+      "show ghosts off\nshow plots off\ncompare on\ncamera 45 -20 2.5\nwait\nsave_session " + tmp / "a.json" + "\n"
+      "preset case2\nset Wx 100 20 0 0 0\nspeed 2\nloop on\nresume\nplanner escape on\nplanner iterations 300\n"
+      "show ghosts on\nshow plots on\ncompare off\ncamera 90 -5 4\nwait\nstatus changed.json\n";
+  for (const char* bad : {"v2.json", "turbo.json", "bad_wx.json", "cut.json", "missing.json"})
+    script += "load_session " + tmp / bad + "\nstatus " + std::string(bad) + ".status\n";
+  script += "load_session " + tmp / "a.json" + "\nwait\nstatus loaded.json\nquit\n";
+  const Exited run = run_script(tmp, script);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json changed = status_of(tmp, "changed.json"), loaded = status_of(tmp, "loaded.json");
+  EXPECT_EQ(loaded["error"], "");
+  EXPECT_EQ(loaded["settings"]["Wx"][0], 50.0);
+  EXPECT_EQ(loaded["settings"]["x0"], json::parse(scenario_to_json(paper_case(1)))["x0"]) << "Case 1's start";
+  EXPECT_EQ(loaded["run"]["speed"], 0.25);
+  EXPECT_EQ(loaded["run"]["loop"], false);
+  EXPECT_EQ(loaded["run"]["paused"], true);
+  EXPECT_EQ(loaded["planner"]["escape"], false);
+  EXPECT_EQ(loaded["planner"]["max_iterations"], 40);
+  EXPECT_EQ(loaded["layout"]["@shown"]["ghosts"], false);
+  EXPECT_EQ(loaded["layout"]["@shown"]["plots"], false);
+  EXPECT_EQ(loaded["layout"]["@shown"]["camera_pose"], json::parse("[45.0, -20.0, 2.5]"));
+  EXPECT_EQ(loaded["comparison"]["overlay"], true);
+  EXPECT_EQ(loaded["comparison"]["complete"], true) << "the overlay is planned again for the loaded task";
+  const struct {
+    const char* file;
+    const char* names;
+  } refusals[] = {{"v2.json", "version 2 is not supported"},
+                  {"turbo.json", "field \"planner.turbo\": unknown key"},
+                  {"bad_wx.json", "field \"Wx\""},
+                  {"cut.json", "malformed JSON"},
+                  {"missing.json", "cannot open"}};
+  for (const auto& r : refusals) {
+    const json s = status_of(tmp, std::string(r.file) + ".status");
+    EXPECT_NE(s["error"].get<std::string>().find(r.names), std::string::npos) << r.file << ": " << s["error"];
+    EXPECT_NE(s["error"].get<std::string>().find("nothing changed"), std::string::npos) << s["error"];
+    EXPECT_EQ(s["settings"], changed["settings"]) << r.file;
+    EXPECT_EQ(s["run"]["speed"], changed["run"]["speed"]) << r.file;
+    EXPECT_EQ(s["planner"], changed["planner"]) << r.file;
+    EXPECT_EQ(s["layout"]["@shown"], changed["layout"]["@shown"]) << r.file;
+  }
+}
+
+TEST(StudioUi, TheTrialExportsAsCsvStepByStep) {
+  TempFolder tmp;
+  const Exited run = run_script(tmp, "export " + tmp / "early.csv" + "\nstatus early.json\nreplan\nrun 0.3\nexport " +
+                                         tmp / "trial.csv" + "\nstatus trial.json\nquit\n");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(status_of(tmp, "early.json")["error"].get<std::string>().find("nothing has run yet"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(tmp / "early.csv"));
+  EXPECT_EQ(status_of(tmp, "trial.json")["message"], "wrote " + tmp / "trial.csv" + " (30 steps of the trial)");
+  const std::vector<std::string> lines = test::lines_of(read_text(tmp / "trial.csv"));
+  ASSERT_EQ(lines.size(), 31u) << "the header and one row per control step of 0.3 s at dt = 0.01";
+  EXPECT_EQ(lines[0].rfind(test::kCsvHeader, 0), 0u) << lines[0];
+  // The last row is the step from t = 0.29 s (times as written: exact multiples of dt).
+  EXPECT_EQ(test::split(lines.back(), ',')[0].substr(0, 4), "0.29") << lines.back();
+}
+
 // The issue's own reproduction: keys typed with xdotool into the window under Xvfb while
 // every frame takes 300 ms (about 3 fps). ImGui 1.86 fed straight from GLFW lost
 // Ctrl+A and most Backspaces there; through the queue every key arrives.
