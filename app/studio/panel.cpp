@@ -143,8 +143,7 @@ bool StudioPanel::header(PanelState& state, const char* name, const char* label,
 bool StudioPanel::number_field(StudioSession& session, PanelState& state, const std::string& label,
                                double* value, const char* format) {
   const std::string name = label.substr(0, label.find("##"));
-  auto [it, fresh] = drafts_.try_emplace(label, fmt(format, *value));
-  std::string& draft = it->second;
+  std::string& draft = drafts_.try_emplace(label, fmt(format, *value)).first->second;
   ImGui::InputText(label.c_str(), &draft, ImGuiInputTextFlags_CharsScientific);
   note(state, name);
   bool applied = false;
