@@ -136,8 +136,8 @@ TEST(StudioUi, SimulatesKeysAndNumberedScreenshots) {
   for (int i = 0; i < 10; ++i) script += "key shift+=\n";
   script +=
       "status fast.json\nkey f12\nkey f12\nstatus shots.json\n"
-      "key tab\nkey shift+tab\nkey ]\nkey f1\nstatus hidden.json\n"
-      "key tab\nkey shift+tab\nkey [\nkey escape\nkey ctrl+l\nstatus back.json\nquit\n";
+      "key tab\nkey shift+tab\nkey ]\nkey f1\nkey space\nstatus hidden.json\n"
+      "key tab\nkey shift+tab\nkey [\nkey escape\nkey ctrl+l\nkey space\nstatus back.json\nquit\n";
   const Exited run = run_script(tmp, script);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(status_of(tmp, "slow.json")["run"]["speed"], 1.0 / 32.0) << "the slider's lower end";
@@ -151,11 +151,13 @@ TEST(StudioUi, SimulatesKeysAndNumberedScreenshots) {
   EXPECT_EQ(hidden["help"], true);
   EXPECT_EQ(hidden["camera"], "camera side") << "the MJCF's camera after the free one";
   EXPECT_EQ(status_of(tmp, "hidden.json")["layout"]["@view"][0], 0.0) << "the view takes the panel's place";
+  EXPECT_EQ(status_of(tmp, "hidden.json")["run"]["paused"], true) << "space pauses";
   const json back = status_of(tmp, "back.json");
   EXPECT_EQ(back["layout"]["@shown"]["panel"], true);
   EXPECT_EQ(back["layout"]["@shown"]["plots"], true);
   EXPECT_EQ(back["layout"]["@shown"]["help"], false) << "Esc closes the overlay";
   EXPECT_EQ(back["layout"]["@shown"]["camera"], "free camera");
+  EXPECT_EQ(back["run"]["paused"], false) << "and resumes";
   EXPECT_EQ(back["message"].get<std::string>().rfind("opened model /", 0), 0u) << back["message"];
 }
 
