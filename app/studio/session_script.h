@@ -26,7 +26,8 @@
 //   show plots|ghosts|trace|overlay on|off   (view elements)
 //   show plan|run|task|cost|plant|disturbance|files|view on|off   (open a panel section)
 //   click X Y | click NAME...   a left click at (X, Y) logical pixels, or on the control
-//                               the panel drew under NAME (`status` lists them: "Record")
+//                               the panel drew under NAME (`status` lists them: "Record");
+//                               `click ctrl+NAME` holds Ctrl (a slider then takes typing)
 //   key CHORD                   a key as typed: backspace, enter, escape, tab, ctrl+a, f1
 //   type TEXT...                text typed into the focused field, one key at a time
 //   compare on|off              keep the overlay of the three sets planned (as the panel)

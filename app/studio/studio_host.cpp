@@ -11,6 +11,9 @@
 #include <thread>
 #include <cfloat>
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
 #include "app/output_files.h"
 #include "app/studio/key_chord.h"
 #include "app/studio/session_file.h"
@@ -127,6 +130,10 @@ void StudioHost::feed_input() {
     Click& c = *click_;
     io.MousePos = c.frame < 3 ? ImVec2(static_cast<float>(c.x), static_cast<float>(c.y)) : ImVec2(-FLT_MAX, -FLT_MAX);
     io.MouseDown[0] = c.frame == 1;
+    if (c.ctrl) {
+      io.KeysDown[GLFW_KEY_LEFT_CONTROL] = c.frame < 3;
+      io.KeyCtrl = c.frame < 3;
+    }
     if (++c.frame > 3) click_.reset();
   }
   // The studio's keys only when ImGui does not want them (a text field is being typed in).
@@ -179,11 +186,15 @@ void StudioHost::drain() {
 }
 
 void StudioHost::click(double x, double y) {
-  click_ = Click{x, y, 0};
+  click_ = Click{x, y, next_click_ctrl_, 0};
+  next_click_ctrl_ = false;
   drain();
 }
 
-std::optional<std::pair<double, double>> StudioHost::locate(const std::string& name) {
+std::optional<std::pair<double, double>> StudioHost::locate(const std::string& target) {
+  const bool ctrl = target.rfind("ctrl+", 0) == 0;
+  const std::string name = ctrl ? target.substr(5) : target;
+  next_click_ctrl_ = ctrl;
   fresh_layout();
   const auto& layout = ui_.state().layout;
   const auto it = layout.find(name);

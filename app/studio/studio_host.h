@@ -75,6 +75,7 @@ class StudioHost final : public ScriptHost {
   void throttle(double ms) override { throttle_ms_ = ms; }
   void save_session(const std::string& path) override;
   void load_session(const std::string& path) override;
+  // "ctrl+NAME" locates NAME and holds Ctrl for the click.
   std::optional<std::pair<double, double>> locate(const std::string& name) override;
   bool key(const std::string& chord) override;
   void type(const std::string& text) override;
@@ -90,7 +91,8 @@ class StudioHost final : public ScriptHost {
 
   struct Click {
     double x, y;
-    int frame = 0;  // 0 hover, 1 press, 2 release, 3 away
+    bool ctrl = false;  // Ctrl held (Ctrl+click a slider to type its value)
+    int frame = 0;      // 0 hover, 1 press, 2 release, 3 away
   };
 
   StudioSession& session_;
@@ -101,6 +103,7 @@ class StudioHost final : public ScriptHost {
   InputQueue input_;
   std::optional<Click> click_;
   double throttle_ms_ = 0.0;
+  bool next_click_ctrl_ = false;  // set by locate("ctrl+NAME") for the click that follows
   int fb_width_ = 0, fb_height_ = 0;
   std::optional<std::string> shot_;
   int shot_frames_left_ = 0;

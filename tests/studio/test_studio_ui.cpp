@@ -128,6 +128,16 @@ TEST(StudioUi, TypedValuesApplyWhenTheFieldLosesFocus) {
   EXPECT_EQ(s["settings"]["disturbance"]["torque"], -2.5) << s["settings"];
 }
 
+TEST(StudioUi, ATypedHorizonIsRoundedToWholeStepsAndSaysSo) {
+  TempFolder tmp;
+  const Exited run = run_script(tmp, "replan\nshow plan off\nshow run off\nclick ctrl+horizon\nkey ctrl+a\ntype 1.234\n"
+                                     "key enter\nstatus typed.json\nquit\n");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json s = status_of(tmp, "typed.json");
+  EXPECT_EQ(s["settings"]["horizon_s"], 1.23);
+  EXPECT_EQ(s["message"], "horizon 1.234 s rounded to 1.23 s (123 steps of 0.01 s)");
+}
+
 TEST(StudioUi, SimulatesKeysAndNumberedScreenshots) {
   TempFolder tmp;
   std::string script = "replan\n";
