@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <exception>
+#include <filesystem>
 #include <thread>
 
+#include "app/output_files.h"
 #include "app/planning.h"
+#include "app/trajectory_csv.h"
 #include "scenario/scenario_json.h"
 
 namespace has::studio {
@@ -33,6 +36,14 @@ bool same_plant(const RunSettings& a, const RunSettings& b) {
 }
 
 }  // namespace
+
+std::string absolute_path(const std::string& path) {
+  std::error_code ignored;
+  const std::filesystem::path full = std::filesystem::absolute(path, ignored);
+  return full.empty() ? path : full.lexically_normal().string();
+}
+
+void StudioSession::set_speed(double v) { speed = std::clamp(v, kMinSpeed, kMaxSpeed); }
 
 StudioSession::StudioSession(const Scenario& initial)
     : settings_(initial), base_(load_scenario_model(initial)), sim_(&mpc_planner_) {
@@ -99,7 +110,7 @@ bool StudioSession::load_settings(const std::string& path) {
     error_ = std::string("settings not loaded: ") + e.what();
     return false;
   }
-  message_ = "loaded settings " + path;
+  set_message("loaded settings " + absolute_path(path));
   return true;
 }
 
@@ -110,7 +121,7 @@ bool StudioSession::save_settings(const std::string& path) {
     error_ = std::string("settings not saved: ") + e.what();
     return false;
   }
-  message_ = "saved settings " + path;
+  set_message("saved settings " + absolute_path(path));
   return true;
 }
 
@@ -125,7 +136,25 @@ bool StudioSession::open_model(const std::string& path) {
   Scenario next = settings_;
   next.model = path;
   if (!apply_with_model(next, std::move(loaded))) return false;
-  message_ = "opened model " + path;
+  set_message("opened model " + absolute_path(path));
+  return true;
+}
+
+bool StudioSession::export_trial_csv(const std::string& path) {
+  if (!sim_.started() || sim_.history().empty()) {
+    error_ = "trial not exported: nothing has run yet";
+    return false;
+  }
+  std::vector<TrajectoryRow> rows;
+  rows.reserve(sim_.history().size());
+  for (const ExecutedStep& s : sim_.history()) rows.push_back({s.t, s.x, s.u, s.torques, s.disturbance});
+  try {
+    write_file_atomically(path, trajectory_csv(rows, true));
+  } catch (const std::exception& e) {
+    error_ = std::string("trial not exported: ") + e.what();
+    return false;
+  }
+  set_message("wrote " + absolute_path(path) + " (" + std::to_string(rows.size()) + " steps of the trial)");
   return true;
 }
 
@@ -171,6 +200,12 @@ void StudioSession::compare() {
   comparison_.start(settings_, planner.get(), options_);
 }
 
+void StudioSession::set_overlay_sets(bool on) {
+  overlay_sets = on;
+  if (on && !comparison_.requested()) compare();
+  if (!on) comparison_.clear();
+}
+
 void StudioSession::start_trial() {
   try {
     sim_.start(trial_setup(settings_.run, plant_.get(), adopted_));
@@ -181,6 +216,7 @@ void StudioSession::start_trial() {
 
 void StudioSession::poll() {
   if (plan_dirty_ && options_.auto_replan) replan();
+  if (overlay_sets && !comparison_.requested()) compare();
   if (compare_continuously && (!comparison_.requested() || comparison_.complete())) {
     if (comparison_.complete()) ++comparison_rounds_;
     compare();

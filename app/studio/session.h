@@ -27,6 +27,13 @@
 
 namespace has::studio {
 
+// The simulation speed's range (simulated seconds per wall second): the speed slider,
+// the +/- keys and the script's `speed` all keep to it.
+inline constexpr double kMinSpeed = 1.0 / 32.0, kMaxSpeed = 8.0;
+
+// `path` made absolute (the messages name the file written or read in full).
+std::string absolute_path(const std::string& path);
+
 class StudioSession {
  public:
   // Loads the settings' model (throws ModelError if it cannot: there is nothing to show
@@ -42,6 +49,10 @@ class StudioSession {
   bool apply(const Scenario& next);
   bool load_settings(const std::string& path);
   bool save_settings(const std::string& path);
+  // The trial so far as CSV (app/trajectory_csv.h, the columns of `record`'s: t, the
+  // state, the control applied, the torques, the disturbance); false and error() when
+  // there is no trial yet or the file cannot be written.
+  bool export_trial_csv(const std::string& path);
   // Another MJCF (the panel's path field, drag and drop, the script's `model`).
   bool open_model(const std::string& path);
   const PlannerOptions& planner_options() const { return options_; }
@@ -69,6 +80,10 @@ class StudioSession {
   Comparison& comparison() { return comparison_; }
   const Comparison& comparison() const { return comparison_; }
   void compare();  // the three actuator sets for the current start
+  // The overlay of the three sets: on, they are planned now and again after every
+  // change that clears them (a new task), so the overlay never goes stale; off clears it.
+  bool overlay_sets = false;
+  void set_overlay_sets(bool on);
   // Re-post the comparison whenever it completes (keeps three planner threads busy: the
   // load under which the render loop's frame rate is measured); counts the rounds.
   bool compare_continuously = false;
@@ -90,12 +105,19 @@ class StudioSession {
   bool paused = false;
   bool loop = true;
   double speed = 1.0;                  // simulated seconds per wall second
+  void set_speed(double v);            // clamped to [kMinSpeed, kMaxSpeed]
+  void faster() { set_speed(speed * 2.0); }
+  void slower() { set_speed(speed / 2.0); }
 
   // --- messages -------------------------------------------------------------------
   const std::string& error() const { return error_; }
   const std::string& message() const { return message_; }
   void set_error(const std::string& text) { error_ = text; }
-  void set_message(const std::string& text) { message_ = text; }
+  // The newest wins: a message (a success) replaces the error shown before it.
+  void set_message(const std::string& text) {
+    message_ = text;
+    error_.clear();
+  }
   void clear_error() { error_.clear(); }
 
  private:

@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -28,7 +30,9 @@ const std::map<std::string, Arity>& commands() {
       {"pause", {0, 0}},   {"resume", {0, 0}},   {"reset", {0, 0}},   {"step", {0, 1}},
       {"speed", {1, 1}},   {"loop", {1, 1}},     {"camera", {3, 3}},  {"show", {2, 2}},
       {"screenshot", {1, 1}}, {"record", {1, 1}}, {"save", {1, 1}},   {"load", {1, 1}},
-      {"model", {1, 1}},   {"status", {1, 1}},   {"quit", {0, 0}}};
+      {"model", {1, 1}},   {"status", {1, 1}},   {"quit", {0, 0}},    {"click", {1, 100}},
+      {"key", {1, 1}},     {"type", {1, 1000}},  {"await", {1, 1}},   {"throttle", {1, 1}},
+      {"save_session", {1, 1}}, {"load_session", {1, 1}}, {"export", {1, 1}}};
   return table;
 }
 
@@ -50,6 +54,12 @@ std::optional<bool> on_off(const std::string& word) {
   if (word == "on") return true;
   if (word == "off") return false;
   return std::nullopt;
+}
+
+std::string speed_range_text() {
+  char text[64];
+  std::snprintf(text, sizeof text, "[%g, %g]", kMinSpeed, kMaxSpeed);
+  return text;
 }
 
 std::string rest_of(const ScriptCommand& c, std::size_t from) {
@@ -205,7 +215,9 @@ void ScriptRunner::begin(const ScriptCommand& c, StudioSession& s, ScriptHost& h
     if (c.words.size() == 1) s.compare();
     else if (arg(1) == "loop") s.compare_continuously = true;
     else if (arg(1) == "stop") s.compare_continuously = false;
-    else fail(c, "expected nothing (plan once and wait), loop or stop");
+    else if (arg(1) == "on") s.set_overlay_sets(true);
+    else if (arg(1) == "off") s.set_overlay_sets(false);
+    else fail(c, "expected nothing (plan once and wait), loop, stop, on or off");
   } else if (cmd == "run") {
     const double seconds = num(1);
     if (seconds < 0) fail(c, "the time must be >= 0");
@@ -216,6 +228,14 @@ void ScriptRunner::begin(const ScriptCommand& c, StudioSession& s, ScriptHost& h
     host.begin_play();
     play_until_ = std::chrono::steady_clock::now() +
                   std::chrono::microseconds(static_cast<long>(std::lround(seconds * 1e6)));
+  } else if (cmd == "await") {
+    host.begin_play();
+    await_path_ = arg(1);
+    play_until_ = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  } else if (cmd == "throttle") {
+    const double ms = num(1);
+    if (ms < 0 || ms > 2000) fail(c, "expected 0 to 2000 ms");
+    host.throttle(ms);
   } else if (cmd == "push") {
     if (!s.sim().started()) fail(c, "no trial is running yet (replan first)");
     s.sim().push(num(1), num(2));
@@ -231,7 +251,8 @@ void ScriptRunner::begin(const ScriptCommand& c, StudioSession& s, ScriptHost& h
     steps_left_ = static_cast<long>(n);
   } else if (cmd == "speed") {
     const double v = num(1);
-    if (!(v > 0.0) || v > 100.0) fail(c, "the speed must be in (0, 100]");
+    if (!(v >= kMinSpeed && v <= kMaxSpeed))
+      fail(c, "the speed must be within " + speed_range_text());
     s.speed = v;
   } else if (cmd == "loop") {
     const auto flag = on_off(arg(1));
@@ -243,6 +264,19 @@ void ScriptRunner::begin(const ScriptCommand& c, StudioSession& s, ScriptHost& h
     const auto flag = on_off(arg(2));
     if (!flag) fail(c, "expected on or off");
     if (!host.show(arg(1), *flag)) fail(c, "unknown view element \"" + arg(1) + "\"");
+  } else if (cmd == "click") {
+    const auto x = number(arg(1));
+    if (x && c.words.size() == 3) {
+      host.click(*x, num(2));
+    } else {
+      const auto at = host.locate(rest_of(c, 1));
+      if (!at) fail(c, "no control \"" + rest_of(c, 1) + "\" on screen (`status` lists the layout)");
+      host.click(at->first, at->second);
+    }
+  } else if (cmd == "key") {
+    if (!host.key(arg(1))) fail(c, "unknown key \"" + arg(1) + "\"");
+  } else if (cmd == "type") {
+    host.type(rest_of(c, 1));
   } else if (cmd == "screenshot") {
     host.screenshot(arg(1));
   } else if (cmd == "record") {
@@ -252,11 +286,18 @@ void ScriptRunner::begin(const ScriptCommand& c, StudioSession& s, ScriptHost& h
     s.save_settings(arg(1));
   } else if (cmd == "load") {
     s.load_settings(arg(1));
+  } else if (cmd == "save_session") {
+    host.save_session(arg(1));
+  } else if (cmd == "load_session") {
+    host.load_session(arg(1));
+  } else if (cmd == "export") {
+    s.export_trial_csv(arg(1));
   } else if (cmd == "model") {
     s.open_model(arg(1));
   } else if (cmd == "status") {
     json status = session_status(s);
     status["frames"] = host.frame_stats();
+    status["layout"] = host.layout();
     status["script"] = {{"source", source_}, {"line", c.line}};
     try {
       write_file_atomically(arg(1), status.dump(2) + "\n");
@@ -301,6 +342,16 @@ bool ScriptRunner::finished(const ScriptCommand& c, StudioSession& s, ScriptHost
     if (std::chrono::steady_clock::now() < *play_until_) return false;
     play_until_.reset();
     return true;
+  }
+  if (cmd == "await") {
+    std::error_code ignored;
+    if (std::filesystem::exists(await_path_, ignored)) {
+      play_until_.reset();
+      return true;
+    }
+    if (std::chrono::steady_clock::now() < *play_until_) return false;
+    play_until_.reset();
+    fail(c, await_path_ + " did not appear within 60 s");
   }
   return true;
 }

@@ -16,13 +16,25 @@
 //   wait                        wait for every outstanding plan
 //   run SECONDS                 simulate deterministically (waits for every MPC re-plan)
 //   play SECONDS                run in real time for SECONDS of wall time (frames drawn)
+//   await FILE                  run in real time until FILE exists (at most 60 s): the
+//                               cue from a test that drives the window from outside
+//   throttle MS                 every frame of the window takes MS longer (a slow
+//                               machine, as when keys were lost); 0 ends it
 //   push TORQUE SECONDS         push the joint, as a Ctrl-drag would
 //   pause | resume | reset | step [N] | speed X | loop on|off
 //   camera AZIMUTH ELEVATION DISTANCE
 //   show plots|ghosts|trace|overlay on|off   (view elements)
 //   show plan|run|task|cost|plant|disturbance|files|view on|off   (open a panel section)
+//   click X Y | click NAME...   a left click at (X, Y) logical pixels, or on the control
+//                               the panel drew under NAME (`status` lists them: "Record");
+//                               `click ctrl+NAME` holds Ctrl (a slider then takes typing)
+//   key CHORD                   a key as typed: backspace, enter, escape, tab, ctrl+a, f1
+//   type TEXT...                text typed into the focused field, one key at a time
+//   compare on|off              keep the overlay of the three sets planned (as the panel)
 //   screenshot FILE.png | record FILE.mp4 | record stop
 //   save FILE.json | load FILE.json | model FILE.xml | status FILE.json
+//   save_session FILE.json | load_session FILE.json   the whole session (session_file.h)
+//   export FILE.csv             the trial so far as CSV
 //   quit
 //
 // A line the studio cannot understand (unknown command, wrong arguments, a value the
@@ -36,6 +48,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -79,6 +92,21 @@ class ScriptHost {
   // `show NAME on|off`; false for a name the host does not know.
   virtual bool show(const std::string& name, bool on) = 0;
   virtual void camera(double azimuth, double elevation, double distance) = 0;
+  // Input as the user gives it, through the same path as the window's events: a click
+  // of the left button at (x, y) logical pixels from the top left; the centre of a
+  // control the panel drew last (nullopt: no control of that name is on screen); a
+  // key chord ("backspace", "ctrl+a", "f1"; false for a name the host does not know);
+  // text typed key by key.
+  virtual void click(double, double) {}
+  virtual std::optional<std::pair<double, double>> locate(const std::string&) { return std::nullopt; }
+  virtual bool key(const std::string&) { return false; }
+  virtual void type(const std::string&) {}
+  virtual void throttle(double) {}
+  // The whole session (session_file.h); a failure goes to the session's error().
+  virtual void save_session(const std::string&) {}
+  virtual void load_session(const std::string&) {}
+  // Where the named controls are (for `status`): {"NAME": [x0, y0, x1, y1], ...}.
+  virtual nlohmann::json layout() { return nullptr; }
 };
 
 class ScriptRunner {
@@ -90,7 +118,7 @@ class ScriptRunner {
   // time, or the host) or the script ends (or quits). Throws ScriptError.
   State tick(StudioSession& session, ScriptHost& host);
   // A `play` is running: the driver advances the session in real time and draws frames.
-  bool realtime() const { return play_until_.has_value(); }
+  bool realtime() const { return play_until_.has_value(); }  // `play` and `await`
   // Lockstep: the session is waiting for a planner (a driver without frames may block).
   bool waiting_for_planner() const { return waiting_for_planner_; }
   std::size_t position() const { return next_; }
@@ -110,6 +138,7 @@ class ScriptRunner {
   long steps_left_ = 0;
   std::optional<double> run_seconds_;
   std::optional<std::chrono::steady_clock::time_point> play_until_;
+  std::string await_path_;  // `await`: play_until_ is its deadline
 };
 
 }  // namespace has::studio
