@@ -4,10 +4,13 @@
 // starts). A plan's ratio is its cost over the better of the two, both re-rolled on
 // the certificate's model, so 1 means the plan is the best known.
 //
-//   optimality_suite --out DIR [--count 200] [--seed 2011] [--first 0] [--threads N]
+//   optimality_suite --out DIR [--count 200] [--seed 2011] [--first 0]
+//   optimality_suite --out DIR --summarise PART/results.csv ...
 //
 // writes DIR/cases/NAME.json (each scenario, for `hybrid-studio plan` or `certify`),
 // DIR/results.csv (one row per scenario) and DIR/optimality.md (the summary table).
+// The second form writes the table of several parts' rows (scripts/optimality.sh runs
+// one part per core: IPOPT solves take turns inside a process).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -98,6 +101,43 @@ std::string summary_markdown(const std::vector<Row>& rows, std::uint64_t seed) {
 
 }  // namespace
 
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
+  return fields;
+}
+
+// The rows of results.csv files, with the fields the summary reads.
+std::vector<Row> read_rows(const std::vector<std::string>& files) {
+  std::vector<Row> rows;
+  for (const std::string& file : files) {
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error("cannot read " + file);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      const std::vector<std::string> f = split(line);
+      if (f.size() < 15) throw std::runtime_error(file + ": a row with " + std::to_string(f.size()) + " fields");
+      Row r;
+      r.scenario.name = f[0];
+      r.scenario.actuators = *has::actuator_set_from_string(f[1]);
+      r.scenario.slack = f[2] == "hard" ? has::SlackLaw::kHard : has::SlackLaw::kSmooth;
+      r.scenario.backend = f[3] == "mujoco" ? has::Backend::kMujoco : has::Backend::kAnalytic;
+      r.scenario.horizon_s = std::stod(f[5]);
+      r.plan_cost = std::stod(f[7]);
+      r.certify_cost = std::stod(f[8]);
+      r.plan_ms = std::stod(f[10]);
+      r.certify_ms = std::stod(f[11]);
+      r.plan_start = f[12];
+      r.certify_start = f[13];
+      r.termination = f[14];
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"The optimality benchmark: default plans against the IPOPT certificate on random scenarios"};
   std::string out;
@@ -107,8 +147,17 @@ int main(int argc, char** argv) {
   app.add_option("--count", count, "Number of scenarios")->check(CLI::Range(1, 100000));
   app.add_option("--first", first, "Index of the first scenario")->check(CLI::Range(0, 100000));
   app.add_option("--seed", seed, "Suite seed");
+  std::vector<std::string> parts;
+  app.add_option("--summarise", parts, "Write the table of these results.csv files instead of running");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!parts.empty()) {
+      has::ensure_output_folder(out);
+      const std::string md = summary_markdown(read_rows(parts), seed);
+      has::write_file_atomically(out + "/optimality.md", md);
+      std::printf("%s", md.c_str());
+      return 0;
+    }
     has::ensure_output_folder(out + "/cases");
     const has::ModelPtr m = has::load_ankle_model(has::default_model_path());
     std::vector<Row> rows;

@@ -3,6 +3,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -195,8 +196,21 @@ void StudioPanel::plan_section(StudioSession& session, PanelState& state) {
   } else {
     for (const char* line : {"no plan yet", "", "", "", ""}) ImGui::TextColored(kDimColour, "%s", line);
   }
-  // LIVE PLANNER TELEMETRY: the cost per iteration of the solve in progress, its timing
-  // breakdown and a Cancel button go here (engine/PlannerThread's anytime publication).
+  // The solve in progress: log10 of the cost of every accepted iteration (all starts in
+  // order) and Cancel, which keeps the best plan so far. Always drawn, so nothing moves.
+  {
+    const PlannerProgress p = session.planner_progress();
+    std::vector<float> history;
+    for (double c : p.cost_history) history.push_back(static_cast<float>(std::log10(std::max(c, 1e-300))));
+    const std::string label = p.busy ? "log10 cost per iteration (" + std::to_string(history.size()) + ")" : "planner idle";
+    ImGui::PlotLines("##cost_history", history.empty() ? nullptr : history.data(), static_cast<int>(history.size()),
+                     0, label.c_str(), FLT_MAX, FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x * 0.75f, 40.0f));
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!p.busy);
+    if (ImGui::Button("Cancel")) session.cancel_plan();
+    ImGui::EndDisabled();
+    note(state, "Cancel");
+  }
   bool overlay = session.overlay_sets;
   if (ImGui::Checkbox("overlay the three actuator sets", &overlay)) session.set_overlay_sets(overlay);
   note(state, "Overlay");

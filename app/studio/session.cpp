@@ -92,6 +92,9 @@ bool StudioSession::apply_with_model(const Scenario& next, ModelPtr loaded) {
   }
   if (new_model || !same_plant(previous.run, next.run)) rebuild_plant();
   if (new_model || !same_plan_settings(previous, next, options_)) {
+    const auto now = std::chrono::steady_clock::now();
+    changing_fast_ = now - last_plan_change_ < kPlanRest;
+    last_plan_change_ = now;
     plan_dirty_ = true;
     comparison_.clear();
   }
@@ -171,7 +174,19 @@ void StudioSession::set_planner_options(const PlannerOptions& options) {
   }
 }
 
+std::uint64_t StudioSession::preview() {
+  PlannerOptions quick = options_;
+  quick.escape = false;
+  const ModelPtr planner = planner_model(base_.get(), settings_, options_);
+  submitted_ = main_planner_.submit(make_plan_request(settings_, planner.get(), quick));
+  requested_settings_[submitted_] = settings_;
+  plan_dirty_ = false;
+  full_search_due_ = options_.escape;
+  return submitted_;
+}
+
 std::uint64_t StudioSession::replan() {
+  full_search_due_ = false;
   const ModelPtr planner = planner_model(base_.get(), settings_, options_);
   submitted_ = main_planner_.submit(make_plan_request(settings_, planner.get(), options_));
   requested_settings_[submitted_] = settings_;
@@ -186,7 +201,7 @@ std::uint64_t StudioSession::replan() {
 // the search behind it goes on.
 bool StudioSession::plan_pending() const {
   const std::uint64_t answered = adopted_ ? adopted_->request_id : 0;
-  return submitted_ > answered || (adopted_ && !adopted_->final);
+  return submitted_ > answered || (adopted_ && !adopted_->final) || full_search_due_;
 }
 
 const Scenario* StudioSession::plan_settings() const {
@@ -215,7 +230,11 @@ void StudioSession::start_trial() {
 }
 
 void StudioSession::poll() {
-  if (plan_dirty_ && options_.auto_replan) replan();
+  if (options_.auto_replan) {
+    if (plan_dirty_ && changing_fast_) preview();
+    else if (plan_dirty_) replan();
+    else if (full_search_due_ && std::chrono::steady_clock::now() - last_plan_change_ >= kPlanRest) replan();
+  }
   if (overlay_sets && !comparison_.requested()) compare();
   if (compare_continuously && (!comparison_.requested() || comparison_.complete())) {
     if (comparison_.complete()) ++comparison_rounds_;

@@ -30,6 +30,8 @@ namespace has::studio {
 // The simulation speed's range (simulated seconds per wall second): the speed slider,
 // the +/- keys and the script's `speed` all keep to it.
 inline constexpr double kMinSpeed = 1.0 / 32.0, kMaxSpeed = 8.0;
+// Planning settings that change less than this apart are being dragged (see preview()).
+inline constexpr std::chrono::milliseconds kPlanRest{250};
 
 // `path` made absolute (the messages name the file written or read in full).
 std::string absolute_path(const std::string& path);
@@ -72,7 +74,12 @@ class StudioSession {
   // the render loop calls it every frame. Never waits.
   void poll();
   bool plan_stale() const { return plan_dirty_; }      // settings changed since the request
-  bool plan_pending() const;                             // the newest request is not answered yet
+  bool plan_pending() const;                             // the newest request is not answered yet,
+                                                         // or only its preview is
+  // What the main planner's solve in progress is doing (start, iteration, cost, the
+  // cost of each accepted iteration), and a stop that keeps its best plan so far.
+  PlannerProgress planner_progress() const { return main_planner_.progress(); }
+  void cancel_plan() { main_planner_.cancel(); }
   std::uint64_t submitted_id() const { return submitted_; }
   std::shared_ptr<const PublishedPlan> plan() const { return adopted_; }
   // The settings the adopted plan was requested with.
@@ -143,6 +150,12 @@ class StudioSession {
   int comparison_rounds_ = 0;
   bool plan_dirty_ = false;
   bool trial_dirty_ = false;
+  // While planning settings change faster than kPlanRest apart (a slider dragged), each
+  // change gets a quick single-start preview; the full search follows once they rest.
+  std::uint64_t preview();
+  std::chrono::steady_clock::time_point last_plan_change_{};
+  bool changing_fast_ = false;
+  bool full_search_due_ = false;
 
   std::string error_, message_;
 };

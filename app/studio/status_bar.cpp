@@ -14,10 +14,26 @@ const ImVec4 kDimColour(0.65f, 0.68f, 0.72f, 1.0f);
 // Recording is a state, not a fault: amber, never the error's red.
 const ImVec4 kRecordingColour(1.0f, 0.76f, 0.30f, 1.0f);
 
+std::string fmt_cost(double cost) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", cost);
+  return text;
+}
+
 std::string planner_text(const StudioSession& session) {
-  // LIVE PLANNER TELEMETRY: the progress of the solve in progress (iteration, cost,
-  // elapsed time) replaces "planning..." here once engine/PlannerThread publishes it.
-  if (session.plan_pending()) return "planner: planning...";
+  // The solve in progress: elapsed time, the start whose iteration came last, and the
+  // best plan found so far (the anytime plan shown while the search goes on).
+  if (session.plan_pending()) {
+    const PlannerProgress p = session.planner_progress();
+    if (!p.busy) return "planner: planning...";
+    char text[160];
+    const auto plan = session.plan();
+    const bool anytime = plan && plan->request_id == p.request_id && !plan->final;
+    std::snprintf(text, sizeof text, "planner: planning %.1f s, %s iteration %d cost %.4g%s", p.elapsed_ms / 1000.0,
+                  p.start.empty() ? "first start" : p.start.c_str(), p.iteration, p.cost,
+                  anytime ? (", best so far " + fmt_cost(plan->result.best.cost)).c_str() : "");
+    return text;
+  }
   if (session.plan_stale()) return "planner: settings changed, press R to re-plan";
   return "planner: ready";
 }

@@ -127,11 +127,47 @@ TEST(PlannerThread, ShutdownDuringASolveStopsItAtTheNextIteration) {
   while (steps->load() < 1000) std::this_thread::yield();  // the solve is under way
   planner->stop();
   const long at_stop = steps->load();
-  EXPECT_EQ(planner->latest(), nullptr);  // a cancelled solve publishes nothing
+  // 1000 evaluations are a few rollouts, before any start has finished: nothing to publish.
+  EXPECT_EQ(planner->latest(), nullptr);
   planner.reset();
   // Stopping costs at most one more ILQG iteration (a few line-search rollouts).
   EXPECT_LT(at_stop, full_steps->load() / 4) << "full plan: " << full_steps->load();
   EXPECT_EQ(steps->load(), at_stop);
+}
+
+// Issue 8, item 5: while the search runs, each better plan is published (final =
+// false), the progress tells what the solve is doing, and a request that is cancelled
+// leaves its best plan so far published.
+TEST(PlannerThread, AnytimePlansArePublishedAndACancelledSearchLeavesItsBestSoFar) {
+  auto steps = std::make_shared<std::atomic<long>>(0);
+  PlannerThread planner;
+  const std::uint64_t id = planner.submit(paper_request(-0.7, true, std::make_shared<const CountingDynamics>(steps)));
+  std::shared_ptr<const PublishedPlan> anytime;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!anytime && std::chrono::steady_clock::now() < give_up) {
+    if (auto p = planner.latest(); p && p->request_id == id) anytime = p;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  ASSERT_NE(anytime, nullptr);
+  EXPECT_FALSE(anytime->final) << "the first start's plan comes before the search ends";
+  expect_complete(*anytime);
+  const PlannerProgress progress = planner.progress();
+  EXPECT_TRUE(progress.busy);
+  EXPECT_EQ(progress.request_id, id);
+  EXPECT_FALSE(progress.cost_history.empty());
+  EXPECT_FALSE(progress.start.empty());
+
+  planner.cancel();
+  while (planner.progress().busy && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_FALSE(planner.progress().busy);
+  const auto kept = planner.latest();
+  ASSERT_NE(kept, nullptr);
+  EXPECT_EQ(kept->request_id, id);
+  EXPECT_FALSE(kept->final);
+  EXPECT_LE(kept->result.best.cost, anytime->result.best.cost) << "only improvements are published";
+  EXPECT_GE(planner.superseded_count(), 1u);
 }
 
 TEST(PlannerThread, DestructorWithoutRequestsReturns) {

@@ -326,5 +326,38 @@ TEST(Session, TheThreeSetOverlayIsPlannedAgainAfterAChangeWhileOn) {
   EXPECT_FALSE(s.comparison().requested()) << "off stays off";
 }
 
+// Issue 10, item 2: while a value is dragged (changes closer than kPlanRest apart) each
+// change gets a quick single-start preview instead of cancelling the full search over
+// and over; once the value rests, the full search runs and the plan is pending until
+// it is done.
+TEST(Session, ADraggedValueGetsPreviewsThenTheFullSearchOnceItRests) {
+  StudioSession s(short_case(1));
+  ASSERT_TRUE(settle(s));
+  Scenario next = s.settings();
+  next.Wx[kTheta] = 61.0;
+  ASSERT_TRUE(s.apply(next));
+  s.poll();  // the first change after a rest: the full search at once
+  next.Wx[kTheta] = 62.0;
+  ASSERT_TRUE(s.apply(next));  // well within kPlanRest of the first
+  s.poll();
+  EXPECT_TRUE(s.plan_pending());
+  // The preview answers with one start, for the newest value.
+  std::shared_ptr<const PublishedPlan> preview;
+  for (int k = 0; k < 2000 && !preview; ++k) {
+    s.wait_for_planners(std::chrono::milliseconds(5));
+    const auto p = s.plan();
+    if (p && p->request.problem.cost.Wx[kTheta] == 62.0) preview = p;
+    if (!preview) s.poll();
+  }
+  ASSERT_TRUE(preview);
+  EXPECT_FALSE(preview->request.escape.enabled) << "the first answer to the dragged value is the preview";
+  EXPECT_EQ(preview->result.starts.size(), 1u);
+  EXPECT_TRUE(s.plan_pending()) << "the full search is still due";
+  ASSERT_TRUE(settle(s));
+  EXPECT_EQ(s.plan()->request.problem.cost.Wx[kTheta], 62.0);
+  EXPECT_TRUE(s.plan()->request.escape.enabled) << "the full search followed the preview";
+  EXPECT_GT(s.plan()->result.starts.size(), 1u);
+}
+
 }  // namespace
 }  // namespace has::studio
