@@ -3,6 +3,7 @@ project(HybridActuatorStudio VERSION 0.1.0 LANGUAGES C CXX)
 
 # Hybrid Actuator Studio: the pneumatic-electric ankle of Matsubara et al. (2011),
 # its ILQG planner, and the tools around it. One library target per folder:
+#   files/  files that appear whole or not at all (atomic writes, folder swaps)
 #   model/  the plant (MJCF actuator callbacks, analytic reference model)
 #   engine/ the optimal-control engine (ILQG, cost, dynamics back-ends)
 #   sim/    running plans on the MuJoCo plant (open loop, feedback, MPC), disturbances
@@ -19,14 +20,30 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(HAS_TSAN "Build with ThreadSanitizer" OFF)
+option(HAS_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitizer (no recovery)" OFF)
+option(HAS_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (clang; use with HAS_ASAN)" OFF)
 option(HAS_BUILD_TESTS "Build the tests" ON)
 option(HAS_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 # Warnings are errors in the project's own code; third-party headers come in as SYSTEM.
 set(HAS_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+if(HAS_TSAN AND HAS_ASAN)
+  message(FATAL_ERROR "HAS_TSAN and HAS_ASAN cannot be combined: use two build folders")
+endif()
 if(HAS_TSAN)
   add_compile_options(-fsanitize=thread -g -O1)
   add_link_options(-fsanitize=thread)
+endif()
+# Every finding stops the program (-fno-sanitize-recover=all), so a test that meets
+# one fails; the LeakSanitizer suppressions (tests/lsan.supp) name only OSMesa's own.
+if(HAS_ASAN)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g -O1)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+# Coverage for libFuzzer in every library; the harnesses link -fsanitize=fuzzer.
+if(HAS_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Debian's mujocoConfig.cmake names a qhull include directory that no package
@@ -43,6 +60,7 @@ find_package(CLI11 REQUIRED)
 
 set(HAS_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
+add_subdirectory(files)
 add_subdirectory(model)
 add_subdirectory(engine)
 add_subdirectory(sim)
@@ -55,6 +73,9 @@ if(HAS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(HAS_BUILD_BENCHMARKS AND NOT HAS_TSAN)
+if(HAS_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
+if(HAS_BUILD_BENCHMARKS AND NOT HAS_TSAN AND NOT HAS_ASAN)
   add_subdirectory(bench)
 endif()

@@ -9,7 +9,7 @@ add_library(has_app STATIC
   reproduce_figures.cpp
   trajectory_csv.cpp)
 target_include_directories(has_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(has_app PUBLIC has_engine has_sim has_scenario has_plot has_render PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(has_app PUBLIC has_engine has_sim has_scenario has_plot has_render PRIVATE has_files nlohmann_json::nlohmann_json)
 target_compile_options(has_app PRIVATE ${HAS_WARNINGS})
 
 # The interactive studio (app/studio/): `hybrid-studio studio`.

@@ -22,11 +22,16 @@ namespace {
 
 int plan_command(const std::string& scenario_path, const std::string& out, bool single_start) {
   const has::Scenario scenario = has::load_scenario(scenario_path);
-  has::ensure_output_folder(out);  // before the solve, so a bad folder fails at once
   const has::ModelPtr m = has::load_scenario_model(scenario);
+  has::ensure_plan_folder(out);  // before the solve, so a bad folder fails at once
   has::EscapeOptions escape;
   escape.enabled = !single_start;
   const has::PlanOutcome outcome = has::run_plan(scenario, m.get(), escape);
+  if (const std::string problem = has::plan_finiteness_problem(outcome.result); !problem.empty()) {
+    std::fprintf(stderr, "hybrid-studio: error: %s: no plan: %s; nothing was written to %s\n",
+                 scenario_path.c_str(), problem.c_str(), out.c_str());
+    return 1;
+  }
   has::write_plan_files(outcome, out);
   const has::IlqgResult& best = outcome.result.best;
   const has::ControlTotals totals = has::control_totals(best.plan.controls);

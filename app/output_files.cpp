@@ -1,9 +1,10 @@
 #include "app/output_files.h"
 
+#include "files/atomic_file.h"
+
 #include <charconv>
-#include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
 namespace has {
@@ -18,22 +19,10 @@ void ensure_output_folder(const std::string& folder) {
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw OutputError("cannot write " + path + ": the folder is not writable");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw OutputError("cannot write " + path + ": write failed (disk full?)");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::remove(temporary.c_str());
-    throw OutputError("cannot write " + path + ": " + error.message());
+  try {
+    files::write_file_atomically(path, content);
+  } catch (const files::FileError& e) {
+    throw OutputError("cannot write " + path + ": " + e.step() + ": " + std::strerror(e.error()));
   }
 }
 

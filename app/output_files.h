@@ -15,7 +15,8 @@ class OutputError : public std::runtime_error {
 // Creates the folder (and parents) if needed; throws OutputError naming it otherwise.
 void ensure_output_folder(const std::string& folder);
 
-// Writes to a temporary file beside `path`, then renames it over `path`.
+// files::write_file_atomically (a unique temporary beside `path`, fsync, rename,
+// fsync of the folder), its failure an OutputError naming `path`.
 void write_file_atomically(const std::string& path, const std::string& content);
 
 // The shortest decimal text that reads back as the same double.

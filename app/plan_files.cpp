@@ -2,8 +2,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <cstring>
+
 #include "app/output_files.h"
 #include "app/trajectory_csv.h"
+#include "files/atomic_file.h"
+#include "files/atomic_folder.h"
 #include "model/reference_dynamics.h"
 #include "scenario/scenario_json.h"
 
@@ -34,7 +39,31 @@ int winning_iterations(const PlanResult& result) {
   return result.best.iterations;
 }
 
+const std::vector<std::string> kPlanFileNames = {"summary.json", "trajectory.csv"};
+
+// nlohmann writes NaN and inf as null, which reads back as something else: a summary
+// that holds one is refused, naming the key, rather than written.
+void check_finite_numbers(const nlohmann::json& j, const std::string& where) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>()))
+    throw OutputError("summary.json: " + where + " is not finite; a plan that is not finite is not written");
+  if (j.is_object()) for (const auto& item : j.items()) check_finite_numbers(item.value(), where + "." + item.key());
+  if (j.is_array()) for (std::size_t k = 0; k < j.size(); ++k) check_finite_numbers(j[k], where + "[" + std::to_string(k) + "]");
+}
+
+[[noreturn]] void throw_output_error(const std::string& folder, const files::FileError& e) {
+  throw OutputError("cannot write the plan into " + folder + ": " + e.path() + ": " + e.step() +
+                    ": " + std::strerror(e.error()));
+}
+
 }  // namespace
+
+void ensure_plan_folder(const std::string& folder) {
+  ensure_output_folder(folder);
+  if (const auto foreign = files::foreign_entries(folder, kPlanFileNames); !foreign.empty())
+    throw OutputError("cannot write the plan into " + folder + ": it holds \"" + foreign.front() +
+                      "\"; a plan folder holds only summary.json and trajectory.csv, which are "
+                      "replaced together, so give the plan a folder of its own");
+}
 
 std::string plan_summary_json(const PlanOutcome& outcome) {
   const IlqgResult& best = outcome.result.best;
@@ -57,6 +86,7 @@ std::string plan_summary_json(const PlanOutcome& outcome) {
       {"starts", starts_json(outcome.result)},
       {"cost_history", best.cost_history},
       {"settings", nlohmann::json::parse(scenario_to_json(outcome.scenario))}};
+  check_finite_numbers(summary, "summary");
   return summary.dump(2) + "\n";
 }
 
@@ -73,9 +103,15 @@ std::string plan_trajectory_csv(const PlanOutcome& outcome) {
 }
 
 void write_plan_files(const PlanOutcome& outcome, const std::string& folder) {
-  ensure_output_folder(folder);
-  write_file_atomically(folder + "/summary.json", plan_summary_json(outcome));
-  write_file_atomically(folder + "/trajectory.csv", plan_trajectory_csv(outcome));
+  ensure_plan_folder(folder);
+  const std::vector<files::NamedContent> plan_files = {
+      {kPlanFileNames[0], plan_summary_json(outcome)},
+      {kPlanFileNames[1], plan_trajectory_csv(outcome)}};
+  try {
+    files::replace_folder_files(folder, plan_files);
+  } catch (const files::FileError& e) {
+    throw_output_error(folder, e);
+  }
 }
 
 }  // namespace has

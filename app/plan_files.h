@@ -20,7 +20,13 @@ namespace has {
 std::string plan_summary_json(const PlanOutcome& outcome);
 std::string plan_trajectory_csv(const PlanOutcome& outcome);
 
-// Writes both into `folder` (created if missing). Throws OutputError.
+// Creates `folder` if missing and checks that it holds nothing but a plan's two files
+// (write_plan_files replaces the folder as a whole). Throws OutputError naming it.
+void ensure_plan_folder(const std::string& folder);
+
+// Replaces the pair in `folder` (created if missing) as one (files/atomic_folder.h): a
+// reader, a kill or a full disk leaves the old pair or the new pair, never a mix.
+// Throws OutputError, also for a summary holding a number that is not finite.
 void write_plan_files(const PlanOutcome& outcome, const std::string& folder);
 
 }  // namespace has

@@ -3,13 +3,16 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "app/output_files.h"
 #include "app/planning.h"
 #include "app/trajectory_csv.h"
+#include "files/atomic_file.h"
 #include "render/frame_renderer.h"
 #include "render/image_io.h"
 #include "render/video_writer.h"
@@ -54,6 +57,8 @@ PreparedRun prepare(const Scenario& scenario, double duration_s) {
   PreparedRun run;
   run.model = load_scenario_model(scenario);
   run.plan = run_plan(scenario, run.model.get());
+  if (const std::string problem = plan_finiteness_problem(run.plan.result); !problem.empty())
+    throw std::runtime_error("no plan to run: " + problem);
   run.planner = make_dynamics(scenario, run.model.get());
   run.settings = closed_loop_settings(scenario.run, read_plant_parameters(run.model.get()), duration_s);
   run.drawn.reset(mj_copyModel(nullptr, run.model.get()));
@@ -118,10 +123,18 @@ void record_video(const Scenario& scenario, const std::string& video_path, std::
   const ClosedLoopResult result = run_closed_loop(run.model.get(), run.plan.problem,
                                                   run.plan.result.best.plan, *run.planner,
                                                   run.settings, observer);
-  video.finish();
   if (terminal) progress << "\n";
-  write_file_atomically(csv_path_beside(video_path),
-                        trajectory_csv(executed_rows(result, *run.settings.plant), true));
+  // The CSV is staged (written and synced) before the video is checked; both then
+  // replace their old versions together, or neither does.
+  const std::string csv_path = csv_path_beside(video_path);
+  try {
+    files::StagedFile csv(csv_path);
+    csv.write(trajectory_csv(executed_rows(result, *run.settings.plant), true));
+    video.finish(&csv);
+  } catch (const files::FileError& e) {
+    throw OutputError("cannot write " + csv_path + ": " + e.step() + ": " + std::strerror(e.error()) +
+                      "; the video " + video_path + " was not replaced either");
+  }
 }
 
 void take_screenshot(const Scenario& scenario, const std::string& png_path) {

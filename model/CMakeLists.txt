@@ -3,6 +3,7 @@ add_library(has_model STATIC
   actuator_set.cpp
   actuator_callbacks.cpp
   ankle_model.cpp
+  mujoco_messages.cpp
   muscle.cpp
   plant_parameters.cpp
   reference_dynamics.cpp)

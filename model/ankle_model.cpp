@@ -7,6 +7,7 @@
 
 #include "model/actuator_callbacks.h"
 #include "model/mjcf_layout.h"
+#include "model/mujoco_messages.h"
 
 #ifndef HAS_ASSET_DIR
 #error "HAS_ASSET_DIR must name the assets/ folder"
@@ -62,6 +63,9 @@ std::string check_actuator(const mjModel* m, int id) {
   if (m->nuser_actuator < 1 || m->actuator_user[id * m->nuser_actuator] != kExpectedKinds[id])
     return name + "must declare its kind in user[0]: 1 for valve 1 and 2, 2 for the motor";
   if (!m->actuator_ctrllimited[id]) return name + "must be ctrllimited with a ctrlrange";
+  const mjtNum lo = m->actuator_ctrlrange[2 * id], hi = m->actuator_ctrlrange[2 * id + 1];
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
+    return name + "must have a finite ctrlrange with lower < upper";
   return {};
 }
 
@@ -139,9 +143,18 @@ std::string check_ankle_model(const mjModel* m) {
 ModelPtr load_ankle_model(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))
     throw ModelError("cannot load model " + path + ": no such file");
+  install_mujoco_message_handlers();
+  take_mujoco_warnings();  // only this load's count
   std::array<char, 1024> error{};
-  ModelPtr m(mj_loadXML(path.c_str(), nullptr, error.data(), error.size()));
+  ModelPtr m;
+  try {
+    m.reset(mj_loadXML(path.c_str(), nullptr, error.data(), error.size()));
+  } catch (const ModelError& e) {
+    throw ModelError("cannot load model " + path + ": " + e.what());
+  }
   if (!m) throw ModelError("cannot load model " + path + ": " + error.data());
+  if (const std::vector<std::string> warned = take_mujoco_warnings(); !warned.empty())
+    throw ModelError("cannot use model " + path + ": MuJoCo warned while compiling it: " + warned.front());
   const std::string problem = check_ankle_model(m.get());
   if (!problem.empty()) throw ModelError("cannot use model " + path + ": " + problem);
   install_actuator_callbacks(m.get());

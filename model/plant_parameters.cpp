@@ -53,11 +53,18 @@ std::string check_plant_parameters(const PlantParameters& p) {
     if (!std::isfinite(value)) return std::string("parameter ") + name + " is not finite";
   }
   if (std::isnan(p.tau_m_max)) return "parameter tau_m_max is NaN";
+  // Time constants Lp/Rp and Lm/Rm (eqs. 1, 4): a resistance <= 0 makes the pressure
+  // or the current grow on its own (Rm = -1 gave a cost of 1.6e84). alpha <= 0 is a
+  // muscle that pushes or gives no force (eq. 2).
   const std::vector<std::pair<const char*, double>> positive = {
-      {"Lp", p.Lp}, {"Lm", p.Lm}, {"I", p.I}, {"r", p.r}, {"L0", p.L0}, {"tau_m_max", p.tau_m_max}};
+      {"Lp", p.Lp}, {"Rp", p.Rp}, {"alpha", p.alpha}, {"Lm", p.Lm}, {"Rm", p.Rm},
+      {"I", p.I},   {"r", p.r},   {"L0", p.L0},       {"tau_m_max", p.tau_m_max}};
   for (const auto& [name, value] : positive) {
     if (!(value > 0.0)) return std::string("parameter ") + name + " must be positive";
   }
+  // tau_m = ki i (eq. 5): a motor with ki = 0 gives no torque at all.
+  if (p.ki == 0.0) return "parameter ki must not be zero (the motor would give no torque)";
+  if (p.beta < 0.0 || p.keps < 0.0) return "parameters beta and keps must not be negative";
   if (p.slack == SlackLaw::kSmooth && !(p.slack_width > 0.0)) {
     return "parameter slack_width must be positive for the smooth slack law";
   }

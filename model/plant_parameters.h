@@ -54,9 +54,10 @@ const std::vector<std::string_view>& parameter_names();
 // The parameters of Table I with the defaults of docs/model.md.
 PlantParameters paper_parameters();
 
-// Empty when every parameter is finite and physically meaningful (positive time
-// constants, inertia, radius; a positive width for the smooth flag); otherwise a
-// message naming the first offending parameter.
+// Empty when every parameter is finite and physically meaningful (positive Lp, Rp,
+// Lm, Rm, alpha, inertia, radius, rest length, tau_m_max; ki != 0; beta, keps, m, mu
+// >= 0; a positive width for the smooth flag); otherwise a message naming the first
+// offending parameter.
 std::string check_plant_parameters(const PlantParameters& p);
 
 }  // namespace has

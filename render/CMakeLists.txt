@@ -17,7 +17,7 @@ target_include_directories(has_render PUBLIC ${PROJECT_SOURCE_DIR})
 # same context. libpng stays private (image_io.h does not expose it). Do not add
 # libGL here: MuJoCo picks the first GL platform library it finds in the process.
 target_link_libraries(has_render
-  PUBLIC has_model mujoco::mujoco PkgConfig::OSMESA
+  PUBLIC has_model has_files mujoco::mujoco PkgConfig::OSMESA
   PRIVATE PNG::PNG)
 target_compile_features(has_render PUBLIC cxx_std_20)
 target_compile_options(has_render PRIVATE ${HAS_WARNINGS})

@@ -3,11 +3,12 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,8 @@
 #include <filesystem>
 #include <sstream>
 #include <vector>
+
+#include "files/atomic_file.h"
 
 extern char** environ;
 
@@ -69,7 +72,51 @@ bool is_executable_file(const std::string& path) {
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && access(path.c_str(), X_OK) == 0;
 }
 
-std::atomic<unsigned> partial_counter{0};
+// Reads what is left in `fd` from its start (at most 64 KiB), without trailing newlines.
+std::string read_back(int fd) {
+  std::string text;
+  if (fd >= 0 && lseek(fd, 0, SEEK_SET) == 0) {
+    char buf[4096];
+    ssize_t n;
+    while ((n = read(fd, buf, sizeof buf)) > 0 && text.size() < 64 * 1024)
+      text.append(buf, static_cast<std::size_t>(n));
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  return text;
+}
+
+// Runs a program to completion with stdin from /dev/null; its stdout and stderr
+// together in *output. Returns the wait status, or -1 when it could not start.
+int run_to_completion(std::vector<std::string> args, std::string* output) {
+  const int out_fd = memfd_create("has-child-output", MFD_CLOEXEC);
+  if (out_fd < 0) return -1;
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, out_fd, STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, out_fd, STDERR_FILENO);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  int status = -1;
+  if (rc == 0) {
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  *output = read_back(out_fd);
+  close(out_fd);
+  return status;
+}
+
+// Free bytes for an unprivileged writer on the file system holding `folder`.
+unsigned long long free_bytes(const std::string& folder) {
+  struct statvfs fs;
+  if (statvfs(folder.c_str(), &fs) != 0) return 0;
+  return static_cast<unsigned long long>(fs.f_bavail) * fs.f_frsize;
+}
 
 }  // namespace
 
@@ -109,6 +156,12 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
                       "); install ffmpeg (e.g. apt-get install ffmpeg) to write videos");
   }
 
+  // ffprobe checks the encoded file before it replaces anything (finish()).
+  ffprobe_ = find_on_path("ffprobe");
+  if (ffprobe_.empty())
+    throw RenderError(what + "ffprobe was not found on PATH; install ffmpeg (e.g. apt-get "
+                      "install ffmpeg), which brings both, to write videos");
+
   // The output folder, before anything starts.
   const std::filesystem::path target(path);
   if (target.filename().empty())
@@ -129,24 +182,31 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     throw RenderError(what + "a folder of that name exists");
 
-  partial_ = (dir / (std::string(".") + target.filename().string() + ".partial-" + std::to_string(getpid()) +
-                     "-" + std::to_string(partial_counter++) + ".mp4"))
-                 .string();
+  try {
+    staged_ = std::make_unique<files::StagedFile>(path);
+  } catch (const files::FileError& e) {
+    throw RenderError(what + e.step() + ": " + errno_text(e.error()));
+  }
+  folder_ = dir.string();
 
   // ffmpeg's stderr goes to an anonymous temporary file: no pipe to drain while we
   // write frames, so no deadlock however much it prints.
   std::string err_template =
       (std::filesystem::temp_directory_path() / "has-ffmpeg-stderr-XXXXXX").string();
   stderr_fd_ = mkostemp(err_template.data(), O_CLOEXEC);
-  if (stderr_fd_ < 0)
+  if (stderr_fd_ < 0) {
+    const int err = errno;
+    staged_.reset();
     throw RenderError(what + "cannot create a temporary file for ffmpeg's messages: " +
-                      errno_text(errno));
+                      errno_text(err));
+  }
   unlink(err_template.c_str());
 
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) {
     const int err = errno;
     close(stderr_fd_);
+    staged_.reset();
     throw RenderError(what + "cannot create a pipe to ffmpeg: " + errno_text(err));
   }
 
@@ -155,7 +215,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
                                    "rawvideo", "-pix_fmt", "rgb24",   "-s",     size,
                                    "-r",     rate,        "-i",       "-",      "-c:v",
                                    "libx264", "-preset",  "veryfast", "-pix_fmt", "yuv420p",
-                                   "-movflags", "+faststart", partial_};
+                                   "-movflags", "+faststart", "-f", "mp4", staged_->temporary()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -182,6 +242,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     close(fds[1]);
     close(stderr_fd_);
     pid_ = -1;
+    staged_.reset();
     throw RenderError(what + "cannot start " + ffmpeg + ": " + errno_text(rc));
   }
   stdin_fd_ = fds[1];
@@ -203,7 +264,7 @@ void VideoWriter::abort() noexcept {
   }
   if (stderr_fd_ >= 0) close(stderr_fd_);
   stderr_fd_ = -1;
-  if (!partial_.empty()) unlink(partial_.c_str());
+  staged_.reset();  // removes the unfinished file
   done_ = true;
 }
 
@@ -214,15 +275,26 @@ std::string VideoWriter::wait_for_ffmpeg(int* status) {
     }
     pid_ = -1;
   }
-  std::string text;
-  if (stderr_fd_ >= 0 && lseek(stderr_fd_, 0, SEEK_SET) == 0) {
-    char buf[4096];
-    ssize_t n;
-    while ((n = read(stderr_fd_, buf, sizeof buf)) > 0 && text.size() < 64 * 1024)
-      text.append(buf, static_cast<std::size_t>(n));
-  }
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-  return text;
+  return read_back(stderr_fd_);
+}
+
+std::string VideoWriter::check_encoded_file() const {
+  const std::string expected = std::to_string(width_) + "," + std::to_string(height_) + "," +
+                               std::to_string(frames_);
+  std::string probe;
+  const int status = run_to_completion(
+      {ffprobe_, "-v", "error", "-select_streams", "v:0", "-count_packets", "-show_entries",
+       "stream=width,height,nb_read_packets", "-of", "csv=p=0", staged_->temporary()},
+      &probe);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && probe == expected) return {};
+  std::ostringstream why;
+  why << "ffmpeg exited normally, but its file is not the complete video (ffprobe expected "
+      << "width,height,frames " << expected << ", found "
+      << (probe.empty() ? std::string("nothing") : "\"" + probe + "\"") << ")";
+  const unsigned long long left = free_bytes(folder_);
+  why << "; " << folder_ << " has " << left / 1024 << " KiB free"
+      << (left < 1024 * 1024 ? ": the disk is full" : "");
+  return why.str();
 }
 
 void VideoWriter::add_frame(const Image& frame) {
@@ -260,7 +332,7 @@ void VideoWriter::add_frame(const Image& frame) {
   ++frames_;
 }
 
-void VideoWriter::finish() {
+void VideoWriter::finish(files::StagedFile* companion) {
   if (done_) throw RenderError("cannot finish video " + path_ + ": it is already finished");
   if (frames_ == 0) {
     abort();
@@ -271,8 +343,7 @@ void VideoWriter::finish() {
   int status = 0;
   const std::string messages = wait_for_ffmpeg(&status);
   const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  struct stat st;
-  if (!ok || stat(partial_.c_str(), &st) != 0 || st.st_size == 0) {
+  if (!ok) {
     std::ostringstream why;
     if (WIFEXITED(status))
       why << "ffmpeg exited with status " << WEXITSTATUS(status);
@@ -284,13 +355,19 @@ void VideoWriter::finish() {
     abort();
     throw RenderError("cannot write video " + path_ + ": " + why.str());
   }
-  if (std::rename(partial_.c_str(), path_.c_str()) != 0) {
-    const int err = errno;
+  if (const std::string problem = check_encoded_file(); !problem.empty()) {
     abort();
-    throw RenderError("cannot write video " + path_ + ": cannot move it into place: " +
-                      errno_text(err));
+    throw RenderError("cannot write video " + path_ + ": " + problem +
+                      (messages.empty() ? "" : "; ffmpeg said: " + messages));
   }
-  partial_.clear();
+  try {
+    if (companion) files::commit_together({staged_.get(), companion});
+    else staged_->commit();
+  } catch (const files::FileError& e) {
+    abort();
+    throw RenderError("cannot write video " + path_ + ": " + e.what());
+  }
+  staged_.reset();
   if (stderr_fd_ >= 0) close(stderr_fd_);
   stderr_fd_ = -1;
   done_ = true;

@@ -2,9 +2,11 @@
 // frames from a pipe:
 //   ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i -
 //          -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart PARTIAL.mp4
-// ffmpeg writes to a hidden partial file beside the target; finish() renames it onto
-// the target only when ffmpeg exits with status 0, so the target is either a complete
-// video or untouched. Destroying an unfinished writer aborts: ffmpeg is killed and the
+// ffmpeg writes to a hidden staged file beside the target (files::StagedFile);
+// finish() moves it onto the target only when ffmpeg exits with status 0 AND ffprobe
+// reads back the expected width, height and frame count (ffmpeg exits 0 after a full
+// disk truncated its file), so the target is either a complete video or untouched; a
+// truncated file is reported with the folder's free space. Destroying an unfinished writer aborts: ffmpeg is killed and the
 // partial file deleted.
 //
 // Checked before ffmpeg starts, each a RenderError naming the problem: a size that is
@@ -20,8 +22,10 @@
 
 #include <sys/types.h>
 
+#include <memory>
 #include <string>
 
+#include "files/atomic_file.h"
 #include "render/image.h"
 #include "render/render_error.h"
 
@@ -42,9 +46,11 @@ class VideoWriter {
   // aborted) when ffmpeg has stopped reading, with ffmpeg's stderr.
   void add_frame(const Image& frame);
 
-  // Ends the stream, waits for ffmpeg and moves the video into place. Throws
-  // RenderError when no frame was added or ffmpeg fails (nothing is left behind).
-  void finish();
+  // Ends the stream, waits for ffmpeg, checks the file with ffprobe and moves the video
+  // into place, together with `companion` (synced first, renamed right after: a file
+  // that belongs with the video, e.g. its trajectory). Throws RenderError when no frame
+  // was added, ffmpeg fails or its file is incomplete (nothing replaces anything then).
+  void finish(files::StagedFile* companion = nullptr);
 
   int frames() const { return frames_; }
   const std::string& path() const { return path_; }
@@ -52,8 +58,10 @@ class VideoWriter {
  private:
   void abort() noexcept;
   std::string wait_for_ffmpeg(int* status);  // returns ffmpeg's stderr
+  std::string check_encoded_file() const;     // empty, or what ffprobe found wrong
 
-  std::string path_, partial_;
+  std::string path_, folder_, ffprobe_;
+  std::unique_ptr<files::StagedFile> staged_;
   int width_, height_;
   double fps_;
   pid_t pid_ = -1;

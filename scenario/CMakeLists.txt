@@ -7,5 +7,5 @@ add_library(has_scenario STATIC
 target_include_directories(has_scenario PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(has_scenario
   PUBLIC has_model has_sim
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE has_files nlohmann_json::nlohmann_json)
 target_compile_options(has_scenario PRIVATE ${HAS_WARNINGS})

@@ -11,11 +11,16 @@ std::string field(const std::string& name) { return "field \"" + name + "\": "; 
 
 bool whole_even_in(int v, int lo, int hi) { return v >= lo && v <= hi && v % 2 == 0; }
 
+// Simulated time: an hour, as duration_s (the history of a run is kept in memory).
+constexpr double kMaxSimulated = 3600.0;
+constexpr int kMaxReplanEvery = 100000;  // a plan has at most 1e5 steps (scenario.cpp)
+
 std::string check_disturbance(const Disturbance& d) {
-  if (!std::isfinite(d.time_s) || d.time_s < 0.0) return field("disturbance") + "time_s must be >= 0";
+  if (!std::isfinite(d.time_s) || d.time_s < 0.0 || d.time_s > kMaxSimulated)
+    return field("disturbance") + "time_s must be in [0, 3600] s";
   if (!std::isfinite(d.torque)) return field("disturbance") + "torque must be finite";
-  if (!std::isfinite(d.duration_s) || !(d.duration_s > 0.0))
-    return field("disturbance") + "duration_s must be > 0";
+  if (!std::isfinite(d.duration_s) || !(d.duration_s > 0.0) || d.duration_s > kMaxSimulated)
+    return field("disturbance") + "duration_s must be in (0, 3600] s";
   return {};
 }
 
@@ -57,16 +62,19 @@ ClosedLoopSettings closed_loop_settings(const RunSettings& run, const PlantParam
 }
 
 std::string check_run_settings(const RunSettings& run) {
-  if (!std::isfinite(run.duration_s) || !(run.duration_s > 0.0) || run.duration_s > 3600.0)
+  if (!std::isfinite(run.duration_s) || !(run.duration_s > 0.0) || run.duration_s > kMaxSimulated)
     return field("duration_s") + "must be in (0, 3600] seconds";
-  if (run.replan_every < 1) return field("replan_every") + "must be >= 1";
+  if (run.replan_every < 1 || run.replan_every > kMaxReplanEvery)
+    return field("replan_every") + "must be in [1, 100000] control steps";
   if (std::string problem = check_disturbance(run.disturbance); !problem.empty()) return problem;
   if (std::string problem = check_plant(run.plant); !problem.empty()) return problem;
   if (!whole_even_in(run.width, 16, 1920)) return field("width") + "must be even, in [16, 1920]";
   if (!whole_even_in(run.height, 16, 1080)) return field("height") + "must be even, in [16, 1080]";
-  if (!std::isfinite(run.fps) || !(run.fps > 0.0) || run.fps > 240.0)
-    return field("fps") + "must be in (0, 240]";
-  if (!std::isfinite(run.time_s) || run.time_s < 0.0) return field("time_s") + "must be >= 0";
+  // A frame at least every second; 240 is the fastest common camera.
+  if (!std::isfinite(run.fps) || !(run.fps >= 1.0) || run.fps > 240.0)
+    return field("fps") + "must be in [1, 240] frames per second";
+  if (!std::isfinite(run.time_s) || run.time_s < 0.0 || run.time_s > run.duration_s)
+    return field("time_s") + "must be in [0, duration_s] (duration_s at most 3600 s)";
   return {};
 }
 

@@ -9,10 +9,18 @@
 namespace has {
 namespace {
 
-// Far beyond any plan this tool makes (the paper's has 150 steps): a longer one is
-// almost certainly a typo in dt or horizon_s, better reported than planned.
-constexpr double kMaxSteps = 100000;
+// Physical ranges of the task (docs/user-guide.md lists them). dt: below 0.1 ms the
+// plan is longer than anything this tool is for, above 0.1 s a step is ten of the
+// motor's time constants Lm/Rm (Table I). The horizon: the paper's is 1.5 s; 10 s is
+// 1000 steps at its dt, well past where a plan takes minutes, and at least one step.
+constexpr double kMinDt = 1e-4, kMaxDt = 0.1;
+constexpr double kMaxHorizon = 10.0;
 constexpr double kStepTolerance = 1e-9;  // relative, on horizon_s
+// Angles: the hinge has no range in the MJCF (a full turn of the pulley), so a state
+// is one turn either side of hanging; speeds up to 100 rad/s, twenty times Case 2's
+// worst (-1.0 rad, 1.7 rad/s) and far beyond what the 1 N m motor reaches.
+constexpr double kMaxAngle = 3.141592653589793, kMaxSpeed = 100.0;
+constexpr std::size_t kMaxNameBytes = 256, kMaxPathBytes = 4096;
 
 // Shortest text that reads back as the same double, in %g style (200000, not 2e+05).
 std::string number(double value) {
@@ -55,13 +63,12 @@ std::string check_numbers_finite(const Scenario& s) {
 }
 
 std::string check_horizon(double horizon_s, double dt) {
-  if (!(horizon_s > 0.0)) return field("horizon_s") + "must be > 0, got " + number(horizon_s);
-  if (!(dt > 0.0)) return field("dt") + "must be > 0, got " + number(dt);
+  if (!(dt >= kMinDt && dt <= kMaxDt))
+    return field("dt") + "must be in [" + number(kMinDt) + ", " + number(kMaxDt) + "] s, got " + number(dt);
+  if (!(horizon_s >= dt * (1.0 - kStepTolerance) && horizon_s <= kMaxHorizon))
+    return field("horizon_s") + "must be in [dt, " + number(kMaxHorizon) + "] s = [" + number(dt) +
+           ", " + number(kMaxHorizon) + "], got " + number(horizon_s);
   const double steps = horizon_s / dt;
-  if (steps > kMaxSteps + 0.5) {
-    return field("horizon_s") + number(horizon_s) + " s at dt = " + number(dt) + " is " +
-           number(std::round(steps)) + " steps; at most " + number(kMaxSteps) + " are allowed";
-  }
   if (std::abs(horizon_s - std::round(steps) * dt) > kStepTolerance * horizon_s) {
     return field("horizon_s") + number(horizon_s) +
            " is not a whole multiple of dt = " + number(dt) + " (within 1e-9 relative)";
@@ -70,14 +77,41 @@ std::string check_horizon(double horizon_s, double dt) {
 }
 
 // The valves only fill (vv >= 0) and the pressure decays towards 0 (eq. 1), so the
-// plant can never reach a negative pressure, and eq. (2) means nothing there.
-std::string check_pressures(const State& x0) {
+// plant can never reach a negative pressure, and eq. (2) means nothing there. The
+// upper bounds of the pressures and the current depend on the model's parameters and
+// ctrlrange: app/planning.h checks them where scenario and model meet.
+std::string check_state(const char* name, const State& x) {
   for (int k : {kP1, kP2}) {
-    if (x0[k] < 0.0) {
-      return field("x0") + "negative pressure P" + std::to_string(k - kP1 + 1) + " = " +
-             number(x0[k]) + " is unphysical (P1, P2 must be >= 0)";
+    if (x[k] < 0.0) {
+      return field(name) + "negative pressure P" + std::to_string(k - kP1 + 1) + " = " +
+             number(x[k]) + " is unphysical (P1, P2 must be >= 0)";
     }
   }
+  if (std::abs(x[kTheta]) > kMaxAngle)
+    return field(name) + "angle theta = " + number(x[kTheta]) + " rad is outside [-pi, pi]";
+  if (std::abs(x[kOmega]) > kMaxSpeed)
+    return field(name) + "speed omega = " + number(x[kOmega]) + " rad/s is outside [-" +
+           number(kMaxSpeed) + ", " + number(kMaxSpeed) + "]";
+  return {};
+}
+
+// A control weight of zero on every enabled actuator makes the cost blind to effort:
+// the plan is free to use any control and the minimum-energy problem is degenerate.
+std::string check_effort_weighted(const Control& Wu, ActuatorSet set) {
+  for (int k = 0; k < kControlDim; ++k) {
+    if (control_enabled(set, k) && Wu[k] > 0.0) return {};
+  }
+  return field("Wu") + "at least one enabled actuator (actuators \"" +
+         std::string(to_string(set)) + "\") needs a positive control weight";
+}
+
+std::string check_text_lengths(const Scenario& s) {
+  if (s.name.size() > kMaxNameBytes)
+    return field("name") + "is " + std::to_string(s.name.size()) + " bytes long; at most " +
+           std::to_string(kMaxNameBytes) + " are allowed";
+  if (s.model.size() > kMaxPathBytes)
+    return field("model") + "is " + std::to_string(s.model.size()) + " bytes long; at most " +
+           std::to_string(kMaxPathBytes) + " are allowed";
   return {};
 }
 
@@ -114,8 +148,9 @@ Scenario paper_case(int which) {
 
 std::string check_scenario(const Scenario& s) {
   for (auto problem :
-       {check_numbers_finite(s), check_weights("Wx", s.Wx), check_weights("Wu", s.Wu),
-        check_horizon(s.horizon_s, s.dt), check_pressures(s.x0)}) {
+       {check_text_lengths(s), check_numbers_finite(s), check_weights("Wx", s.Wx),
+        check_weights("Wu", s.Wu), check_effort_weighted(s.Wu, s.actuators),
+        check_horizon(s.horizon_s, s.dt), check_state("x0", s.x0), check_state("x_des", s.x_des)}) {
     if (!problem.empty()) return problem;
   }
   if (std::string problem = check_run_settings(s.run); !problem.empty()) return problem;

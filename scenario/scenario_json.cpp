@@ -5,13 +5,16 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cerrno>
+#include <climits>
+#include <cstdint>
 #include <cstring>
 #include <set>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
+
+#include "files/atomic_file.h"
 
 namespace has {
 namespace {
@@ -52,9 +55,18 @@ double read_number(const Json& v) {
   return v.get<double>();
 }
 
+// A whole number that fits an int: nlohmann's get<int>() would wrap 4294967297 to 1.
 int read_integer(const Json& v) {
-  if (!v.is_number_integer()) throw BadValue(std::string("expected a whole number, got ") + v.type_name());
-  return v.get<int>();
+  if (!v.is_number_integer()) {
+    const bool fractional = v.is_number_float();
+    throw BadValue(std::string("expected a whole number, got ") +
+                   (fractional ? "a number with a fraction or exponent" : v.type_name()));
+  }
+  const bool fits = v.is_number_unsigned()
+                        ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT_MAX)
+                        : v.get<std::int64_t>() >= INT_MIN && v.get<std::int64_t>() <= INT_MAX;
+  if (!fits) throw BadValue("the whole number " + v.dump() + " is out of range");
+  return static_cast<int>(v.get<std::int64_t>());
 }
 
 void expect_object(const Json& v, const char* what) {
@@ -289,6 +301,11 @@ std::string read_file(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) fail(path, "cannot open the scenario file", errno);
   std::string text;
+  const auto too_large = [&] {
+    ::close(fd);
+    throw ScenarioError(path + ": the scenario file is larger than " +
+                        std::to_string(kMaxScenarioFileBytes) + " bytes (1 MiB)");
+  };
   char buffer[1 << 16];
   for (;;) {
     const ssize_t n = ::read(fd, buffer, sizeof buffer);
@@ -300,39 +317,19 @@ std::string read_file(const std::string& path) {
       fail(path, "cannot read the scenario file", error);
     }
     text.append(buffer, static_cast<std::size_t>(n));
+    if (text.size() > kMaxScenarioFileBytes) too_large();
   }
   ::close(fd);
   return text;
 }
 
-// Writes `text` to the file `name`; 0, or the errno of the first failure.
-int write_file(const std::string& name, const std::string& text) {
-  const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) return errno;
-  int error = 0;
-  for (std::size_t done = 0; done < text.size() && error == 0;) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno != EINTR) error = errno;
-    if (n > 0) done += static_cast<std::size_t>(n);
-  }
-  // Without fsync a crash soon after the rename can leave an empty file on some
-  // file systems, which is exactly what the temporary file is meant to prevent.
-  if (error == 0 && ::fsync(fd) != 0) error = errno;
-  if (::close(fd) != 0 && error == 0) error = errno;
-  return error;
-}
-
-// Next to the target, so that rename stays within one file system. The pid and a
-// counter keep concurrent saves apart; a leftover from a crashed process of the same
-// pid is one of ours and may be overwritten.
-std::string temporary_name(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-}
-
 }  // namespace
 
 Scenario parse_scenario(const std::string& json_text, const std::string& source_name) {
+  if (json_text.size() > kMaxScenarioFileBytes) {
+    throw ScenarioError(source_name + ": the scenario text is larger than " +
+                        std::to_string(kMaxScenarioFileBytes) + " bytes (1 MiB)");
+  }
   const Json doc = parse_object(json_text, source_name);
   Scenario s;
   for (const auto& item : doc.items()) read_field(item.key(), item.value(), source_name, &s);
@@ -355,15 +352,10 @@ void save_scenario(const Scenario& s, const std::string& path) {
     throw ScenarioError(path + ": not saved, the scenario could not be loaded again: " + problem);
   }
   const std::string text = to_json_text(s, path);
-  const std::string temporary = temporary_name(path);
-  if (const int error = write_file(temporary, text); error != 0) {
-    ::unlink(temporary.c_str());
-    fail(path, "cannot save the scenario file", error);
-  }
-  if (::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    ::unlink(temporary.c_str());
-    fail(path, "cannot save the scenario file", error);
+  try {
+    files::write_file_atomically(path, text);
+  } catch (const files::FileError& e) {
+    fail(path, "cannot save the scenario file", e.error());
   }
 }
 

@@ -26,6 +26,9 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A scenario file is a few hundred bytes; anything beyond this is refused unread.
+inline constexpr std::size_t kMaxScenarioFileBytes = 1 << 20;
+
 // Parses and validates (check_scenario) a scenario; `source_name` prefixes messages.
 Scenario parse_scenario(const std::string& json_text, const std::string& source_name);
 

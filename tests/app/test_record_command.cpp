@@ -70,6 +70,33 @@ TEST(RecordCommand, WritesAnH264VideoAndTheExecutedTrajectory) {
   EXPECT_FALSE(fs::exists(tmp / "run.mp4.partial"));
 }
 
+// ffmpeg exits 0 after a full disk truncated its file ("moov atom not found"). The
+// old record renamed that file over the good video and then failed on the CSV; now
+// ffprobe's check fails first and the good pair stays as it was. A fake ffmpeg that
+// writes a truncated file and exits 0 stands in for the full disk.
+TEST(RecordCommand, ATruncatedVideoReplacesNothing) {
+  TempFolder tmp;
+  const std::string video = tmp / "run.mp4";
+  ASSERT_EQ(studio("record " + quoted(kScenario) + " --out " + quoted(video), tmp).exit_code, 0);
+  const std::string good_video = read_text(video), good_csv = read_text(tmp / "run.csv");
+  fs::create_directories(tmp / "fake_bin");
+  write_text(tmp / "fake_bin/ffmpeg",
+             "#!/bin/sh\ncat > /dev/null\nfor last; do :; done\nprintf 'ftypisom, then the disk was full' > \"$last\"\nexit 0\n");
+  fs::permissions(tmp / "fake_bin/ffmpeg", fs::perms::owner_all);
+  const std::string path = "PATH=" + quoted(tmp / "fake_bin") + ":\"$PATH\" ";
+  const auto run = studio("record " + quoted(kScenario) + " --out " + quoted(video), tmp, path);
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_NE(run.err.find("its file is not the complete video"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("expected width,height,frames 160,120,20"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("KiB free"), std::string::npos) << run.err;
+  EXPECT_EQ(read_text(video), good_video);
+  EXPECT_EQ(read_text(tmp / "run.csv"), good_csv);
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(tmp.path())) left.push_back(e.path().filename());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"_stderr.txt", "_stdout.txt", "fake_bin", "run.csv", "run.mp4"}));
+}
+
 TEST(RecordCommand, WithoutFfmpegFailsNamingItAndLeavesNothing) {
   TempFolder tmp;
   const std::string video = tmp / "run.mp4";

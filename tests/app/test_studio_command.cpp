@@ -178,12 +178,91 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"negative_wx", R"({"horizon_s": 0.5, "Wx": [100, -20, 0, 0, 0]})",
                     {"field \"Wx\"", ">= 0", "-20"}},
         BadScenario{"negative_horizon", R"({"horizon_s": -0.5})",
-                    {"field \"horizon_s\"", "> 0", "-0.5"}},
+                    {"field \"horizon_s\"", "[dt, 10]", "-0.5"}},
+        BadScenario{"huge_angle", R"({"x0": [1e300, 0, 0, 0, 0]})",
+                    {"field \"x0\"", "theta = 1e+300 rad is outside [-pi, pi]"}},
         BadScenario{"unknown_backend", R"({"horizon_s": 0.5, "backend": "bullet"})",
                     {"field \"backend\"", "\"bullet\"", "analytic", "mujoco"}},
         BadScenario{"malformed", R"({"horizon_s": 0.5, "dt": })", {"malformed JSON"}},
         BadScenario{"not_an_object", R"([0.5])", {"object"}}),
     [](const ::testing::TestParamInfo<BadScenario>& info) { return std::string(info.param.label); });
+
+// The default MJCF with `from` replaced by `to` in every place, into tmp/name.
+std::string model_variant(const TempFolder& tmp, const std::string& name, const std::string& from,
+                          const std::string& to) {
+  std::string xml = read_text(std::string(HAS_ASSET_DIR) + "/ankle.xml");
+  const auto first = xml.find(from);
+  EXPECT_NE(first, std::string::npos) << "the asset no longer contains " << from;
+  for (auto at = first; at != std::string::npos; at = xml.find(from)) xml.replace(at, from.size(), to);
+  write_text(tmp / name, xml);
+  return tmp / name;
+}
+
+// alpha = 1e300 passes every parameter check (finite, positive), but the first
+// rollout's forces overflow: the old plan_command wrote "cost": null and exited 0.
+TEST(StudioPlan, ANonFinitePlanExitsNonZeroAndWritesNothing) {
+  TempFolder tmp;
+  const std::string model = model_variant(tmp, "strong.xml", "gainprm=\"100.0 ", "gainprm=\"1e300 ");
+  write_text(tmp / "s.json", R"({"horizon_s": 0.3, "x0": [-0.7, 0, 0.5, 0, 0], "model": )" +
+                                 nlohmann::json(model).dump() + "}");
+  const std::string out = tmp / "out";
+  const Exited run = studio("plan " + quoted(tmp / "s.json") + " --out " + quoted(out), tmp);
+  EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+  EXPECT_NE(run.err.find("no plan: the plan's cost is not finite"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out + "/summary.json"));
+  EXPECT_FALSE(fs::exists(out + "/trajectory.csv"));
+}
+
+// Lm = 1e-12 made the current's Euler step explode: "cost 0 (initial rollout not
+// finite)" and exit 0. Now refused where dt and the model meet, before any solve.
+TEST(StudioPlan, ADtTooCoarseForTheMotorsTimeConstantIsRefused) {
+  TempFolder tmp;
+  const std::string model = model_variant(tmp, "fast.xml", "dynprm=\"0.01 1.0 0.01\"", "dynprm=\"1e-12 1.0 0.01\"");
+  write_text(tmp / "s.json", R"({"horizon_s": 0.3, "model": )" + nlohmann::json(model).dump() + "}");
+  const std::string out = tmp / "out";
+  const Exited run = studio("plan " + quoted(tmp / "s.json") + " --out " + quoted(out), tmp);
+  EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+  EXPECT_NE(run.err.find("field \"dt\": 0.01 s is not below 2 Lm/Rm = 2e-12 s"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("eq. (4) is unstable"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// The simulated plant's overrides meet dt too: Lm = 0.004 in "plant" is unstable at
+// dt = 0.01 (2 Lm/Rm = 0.008 s) while the planner's model is fine.
+TEST(StudioPlan, ASimulatedPlantTooFastForDtIsRefused) {
+  TempFolder tmp;
+  write_text(tmp / "s.json", R"({"horizon_s": 0.3, "plant": {"Lm": 0.004}})");
+  const Exited run = studio("plan " + quoted(tmp / "s.json") + " --out " + quoted(tmp / "out"), tmp);
+  EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+  EXPECT_NE(run.err.find("not below 2 Lm/Rm = 0.008 s of the simulated plant"), std::string::npos) << run.err;
+}
+
+TEST(StudioPlan, AStartOutsideWhatTheActuatorsReachIsRefused) {
+  TempFolder tmp;
+  write_text(tmp / "p.json", R"({"x0": [0, 0, 1.5, 0, 0]})");
+  Exited run = studio("plan " + quoted(tmp / "p.json") + " --out " + quoted(tmp / "out"), tmp);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("field \"x0\": pressure P1 = 1.5 is outside [0, 1]"), std::string::npos) << run.err;
+  // (vc + vm) / Rm with vc = 0.01, vm in [-1, 1], Rm = 1: [-0.99, 1.01].
+  write_text(tmp / "i.json", R"({"x_des": [0, 0, 0, 0, -1]})");
+  run = studio("plan " + quoted(tmp / "i.json") + " --out " + quoted(tmp / "out"), tmp);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("field \"x_des\": current i = -1 is outside [-0.99, 1.01]"), std::string::npos) << run.err;
+}
+
+// The pair is replaced by swapping the folder, which would take anything else in it
+// away: such a folder is refused before the solve, and kept as it was.
+TEST(StudioPlan, AFolderHoldingOtherFilesIsRefusedAndKept) {
+  TempFolder tmp;
+  const std::string out = tmp / "out";
+  fs::create_directories(out);
+  write_text(out + "/notes.txt", "mine\n");
+  const Exited run = studio("plan " + quoted(kDataDir + "/short_plan.json") + " --out " + quoted(out), tmp);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("it holds \"notes.txt\""), std::string::npos) << run.err;
+  EXPECT_EQ(read_text(out + "/notes.txt"), "mine\n");
+  EXPECT_FALSE(fs::exists(out + "/summary.json"));
+}
 
 TEST(StudioPlan, MissingScenarioFileExitsNonZeroNamingIt) {
   TempFolder tmp;

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "model/ankle_model.h"
+#include "model/mujoco_messages.h"
 #include "model/reference_dynamics.h"
 
 namespace has {
@@ -130,6 +131,64 @@ TEST(AnkleModelErrors, NonFiniteParameterIsNamed) {
   std::ofstream(path) << xml;
   const std::string error = load_error(path.string());
   EXPECT_NE(error.find("alpha"), std::string::npos) << error;
+}
+
+// MuJoCo warns ("XML contains a 'NaN'") on stdout and compiles the motor unlimited;
+// with the handlers of model/mujoco_messages.h the warning is the load's error.
+TEST(AnkleModelErrors, ANanCtrlrangeIsRefusedWithMujocosWarning) {
+  const std::string error = load_error(variant("ctrlrange=\"-1 1\"", "ctrlrange=\"nan 1\""));
+  EXPECT_NE(error.find("cannot use model"), std::string::npos) << error;
+  EXPECT_NE(error.find("MuJoCo warned"), std::string::npos) << error;
+  EXPECT_NE(error.find("NaN"), std::string::npos) << error;
+  EXPECT_TRUE(take_mujoco_warnings().empty()) << "the load's warnings were left for the next reader";
+}
+
+// MuJoCo's compiler refuses an inverted range itself; an infinite one it accepts.
+TEST(AnkleModelErrors, AnInvertedOrInfiniteCtrlrangeIsRefused) {
+  EXPECT_NE(load_error(variant("ctrlrange=\"-1 1\"", "ctrlrange=\"1 -1\"")).find("invalid control range"),
+            std::string::npos);
+  const std::string error = load_error(variant("ctrlrange=\"-1 1\"", "ctrlrange=\"-inf 1\""));
+  EXPECT_NE(error.find("actuator 2 must have a finite ctrlrange with lower < upper"), std::string::npos) << error;
+}
+
+// Parameters that the old check let through (issue 9): each named in the error.
+TEST(AnkleModelErrors, UnphysicalParametersAreNamed) {
+  const std::string valve_gain = "gainprm=\"100.0 1.0 0.5 0.5 0 0.01\"";
+  const std::string valve_dyn = "dynprm=\"1.0 1.0\"";
+  const auto both_valves = [](const std::string& from, const std::string& to) {
+    std::string xml = read_text(default_model_path());
+    for (auto at = xml.find(from); at != std::string::npos; at = xml.find(from)) xml.replace(at, from.size(), to);
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("has_valves_" + std::to_string(std::hash<std::string>{}(to)) + ".xml");
+    std::ofstream(path) << xml;
+    return path.string();
+  };
+  EXPECT_NE(load_error(variant("dynprm=\"0.01 1.0 0.01\"", "dynprm=\"0.01 -1.0 0.01\"")).find("parameter Rm must be positive"),
+            std::string::npos);
+  EXPECT_NE(load_error(variant("gainprm=\"2.0\"", "gainprm=\"0\"")).find("parameter ki must not be zero"),
+            std::string::npos);
+  EXPECT_NE(load_error(both_valves(valve_dyn, "dynprm=\"1.0 -1.0\"")).find("parameter Rp must be positive"),
+            std::string::npos);
+  EXPECT_NE(load_error(both_valves(valve_gain, "gainprm=\"-100.0 1.0 0.5 0.5 0 0.01\"")).find("parameter alpha must be positive"),
+            std::string::npos);
+}
+
+// mju_error would print and exit the process; it throws instead, and warnings are
+// collected per thread, not printed.
+TEST(MujocoMessages, ErrorsThrowAndWarningsAreCollected) {
+  install_mujoco_message_handlers();
+  take_mujoco_warnings();
+  testing::internal::CaptureStdout();
+  mju_warning_i("a test warning %d", 7);
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+  EXPECT_EQ(take_mujoco_warnings(), std::vector<std::string>{"a test warning 7"});
+  EXPECT_TRUE(take_mujoco_warnings().empty());
+  try {
+    mju_error("a test error");
+    FAIL() << "mju_error returned";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()), "MuJoCo error: a test error");
+  }
 }
 
 TEST(AnkleModelErrors, NonFiniteParameterIsRefusedWhenWritten) {

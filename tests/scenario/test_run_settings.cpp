@@ -61,7 +61,7 @@ TEST(RunSettings, BadValuesNameTheirField) {
   EXPECT_NE(parse_error(R"({"replan_every": 1.5})").find("whole number"), std::string::npos);
   EXPECT_NE(parse_error(R"({"disturbance": {"kind": "shove"}})").find(R"(field "disturbance")"), std::string::npos);
   EXPECT_NE(parse_error(R"({"disturbance": {"torq": 1}})").find(R"(unknown key "torq")"), std::string::npos);
-  EXPECT_NE(parse_error(R"({"disturbance": {"kind": "impulse", "duration_s": 0}})").find("duration_s must be > 0"), std::string::npos);
+  EXPECT_NE(parse_error(R"({"disturbance": {"kind": "impulse", "duration_s": 0}})").find("duration_s must be in (0, 3600] s"), std::string::npos);
   EXPECT_NE(parse_error(R"({"plant": {"alpah": 80}})").find(R"(unknown parameter "alpah")"), std::string::npos);
   EXPECT_NE(parse_error(R"({"plant": {"Lp": -1}})").find("Lp must be positive"), std::string::npos);
   EXPECT_NE(parse_error(R"({"plant": [1]})").find(R"(field "plant")"), std::string::npos);
@@ -69,6 +69,38 @@ TEST(RunSettings, BadValuesNameTheirField) {
   EXPECT_NE(parse_error(R"({"height": 4000})").find(R"(field "height")"), std::string::npos);
   EXPECT_NE(parse_error(R"({"fps": 0})").find(R"(field "fps")"), std::string::npos);
   EXPECT_NE(parse_error(R"({"time_s": -0.5})").find(R"(field "time_s")"), std::string::npos);
+}
+
+// What was accepted before the physical ranges (issue 9): each refused, naming the
+// field and the range. A wrapped integer (get<int> of 4294967296640 is 640) and a
+// 5e-324 frame rate passed the old checks.
+TEST(RunSettings, ValuesOutsideTheirPhysicalRangeAreRefused) {
+  const std::pair<const char*, const char*> refusals[] = {
+      {R"({"width": 4294967296640})", R"(field "width": the whole number 4294967296640 is out of range)"},
+      {R"({"height": -4294966816})", R"(field "height": the whole number -4294966816 is out of range)"},
+      {R"({"replan_every": 4294967297})", R"(field "replan_every": the whole number 4294967297 is out of range)"},
+      {R"({"replan_every": -4294967297})", R"(field "replan_every": the whole number -4294967297 is out of range)"},
+      {R"({"replan_every": 18446744073709551615})", "is out of range"},
+      {R"({"replan_every": 100001})", R"(field "replan_every": must be in [1, 100000])"},
+      {R"({"width": 640.0})", "expected a whole number, got a number with a fraction or exponent"},
+      {R"({"fps": 5e-324})", R"(field "fps": must be in [1, 240] frames per second)"},
+      {R"({"fps": 0.99})", R"(field "fps": must be in [1, 240])"},
+      {R"({"time_s": 1e7})", R"(field "time_s": must be in [0, duration_s])"},
+      {R"({"time_s": 1e300, "duration_s": 3600})", R"(field "time_s")"},
+      {R"({"time_s": 2.5, "duration_s": 2})", R"(field "time_s": must be in [0, duration_s])"},
+      {R"({"duration_s": 3600.5})", R"(field "duration_s": must be in (0, 3600])"},
+      {R"({"disturbance": {"kind": "impulse", "time_s": -0.1}})", R"(field "disturbance": time_s must be in [0, 3600] s)"},
+      {R"({"disturbance": {"kind": "step", "time_s": -1e-300}})", "time_s must be in [0, 3600] s"},
+      {R"({"disturbance": {"kind": "step", "time_s": 4000}})", "time_s must be in [0, 3600] s"},
+      {R"({"plant": {"Rm": -1}})", R"(field "plant": parameter Rm must be positive)"},
+      {R"({"plant": {"Rp": -0.5}})", "parameter Rp must be positive"},
+      {R"({"plant": {"alpha": -100}})", "parameter alpha must be positive"},
+      {R"({"plant": {"ki": 0}})", "parameter ki must not be zero"},
+  };
+  for (const auto& [json, expected] : refusals) {
+    const std::string message = parse_error(json);
+    EXPECT_NE(message.find(expected), std::string::npos) << json << " gave: " << message;
+  }
 }
 
 }  // namespace

@@ -114,8 +114,28 @@ TEST(ScenarioParse, TheMujocoBackendDefaultsToTheMujocoScheme) {
   EXPECT_EQ(s.scheme, DiscreteScheme::kMujocoEuler);
 }
 
-TEST(ScenarioParse, ExactlyTheStepLimitIsAccepted) {
-  EXPECT_EQ(parse(R"({"horizon_s": 1000, "dt": 0.01})").horizon_steps(), 100000);
+// The range ends themselves are physical settings, accepted: the longest horizon at
+// the finest step (1e5 steps), one step of the coarsest dt, the angle limits.
+TEST(ScenarioParse, TheEndsOfEveryRangeAreAccepted) {
+  EXPECT_EQ(parse(R"({"horizon_s": 10, "dt": 0.0001})").horizon_steps(), 100000);
+  EXPECT_EQ(parse(R"({"horizon_s": 0.1, "dt": 0.1})").horizon_steps(), 1);
+  const Scenario s = parse(R"({"x0": [3.141592653589793, -100, 0, 0, 0],
+                               "x_des": [-3.141592653589793, 100, 0, 0, 0],
+                               "fps": 1, "duration_s": 3600, "time_s": 3600,
+                               "replan_every": 100000, "disturbance": {"time_s": 3600}})");
+  EXPECT_EQ(s.run.replan_every, 100000);
+  EXPECT_EQ(parse(R"({"Wu": [0, 0, 1e-9], "actuators": "motor"})").actuators, ActuatorSet::kMotorOnly);
+  EXPECT_EQ(parse(R"({"Wu": [0, 1e-9, 0], "actuators": "pneumatic"})").actuators,
+            ActuatorSet::kPneumaticOnly);
+  EXPECT_EQ(parse("{\"name\": \"" + std::string(256, 'n') + "\"}").name.size(), 256u);
+}
+
+// A file just over 1 MiB is refused by its size before it is parsed (a 50 MB name
+// took 20 s and 325 MB); the message names the file.
+TEST(ScenarioParse, AFileOverOneMebibyteIsRefusedUnparsed) {
+  const std::string big = "{\"name\": \"" + std::string(kMaxScenarioFileBytes, 'n') + "\"}";
+  const std::string message = parse_error(big);
+  EXPECT_NE(message.find("larger than 1048576 bytes"), std::string::npos) << message;
 }
 
 // A refusal of one field's value: the message must name the source and the field.
@@ -155,14 +175,26 @@ const Refusal kRefusals[] = {
     {"WuNestedArray", R"({"Wu": [[0.1], 0.1, 0.1]})", "Wu", "array at index 0"},
     {"WxNegative", R"({"Wx": [100, -20, 0, 0, 0]})", "Wx", "weights must be >= 0, element 1"},
     {"WuNegative", R"({"Wu": [0.1, 0.1, -1e-4]})", "Wu", "weights must be >= 0, element 2"},
-    {"HorizonZero", R"({"horizon_s": 0})", "horizon_s", "must be > 0"},
-    {"HorizonNegative", R"({"horizon_s": -1.5})", "horizon_s", "must be > 0"},
-    {"DtZero", R"({"dt": 0})", "dt", "must be > 0"},
-    {"DtNegative", R"({"dt": -0.01})", "dt", "must be > 0"},
+    {"HorizonZero", R"({"horizon_s": 0})", "horizon_s", "must be in [dt, 10] s"},
+    {"HorizonNegative", R"({"horizon_s": -1.5})", "horizon_s", "must be in [dt, 10] s"},
+    {"DtZero", R"({"dt": 0})", "dt", "must be in [0.0001, 0.1] s"},
+    {"DtNegative", R"({"dt": -0.01})", "dt", "must be in [0.0001, 0.1] s"},
+    {"DtHuge", R"({"dt": 1e6, "horizon_s": 1e6})", "dt", "must be in [0.0001, 0.1] s, got 1e+06"},
+    {"DtTiny", R"({"dt": 1e-300, "horizon_s": 1e-300})", "dt", "got 1e-300"},
+    {"DtJustBelow", R"({"dt": 0.0000999, "horizon_s": 0.0999})", "dt", "must be in [0.0001, 0.1]"},
     {"HorizonNotMultiple", R"({"horizon_s": 1.505})", "horizon_s", "not a whole multiple of dt"},
-    {"HorizonBelowOneStep", R"({"horizon_s": 0.004})", "horizon_s", "not a whole multiple of dt"},
-    {"TooManySteps", R"({"horizon_s": 1000.01, "dt": 0.01})", "horizon_s", "at most 100000"},
-    {"StepsOverflow", R"({"horizon_s": 1e300, "dt": 1e-300})", "horizon_s", "at most 100000"},
+    {"HorizonBelowOneStep", R"({"horizon_s": 0.004})", "horizon_s", "must be in [dt, 10] s = [0.01, 10]"},
+    {"HorizonOverTen", R"({"horizon_s": 10.01, "dt": 0.01})", "horizon_s", "must be in [dt, 10] s"},
+    {"HorizonHuge", R"({"horizon_s": 1e6})", "horizon_s", "got 1e+06"},
+    {"ThetaOverPi", R"({"x0": [3.1416, 0, 0, 0, 0]})", "x0", "angle theta = 3.1416 rad is outside [-pi, pi]"},
+    {"ThetaHuge", R"({"x0": [1e300, 0, 0, 0, 0]})", "x0", "outside [-pi, pi]"},
+    {"TargetTheta", R"({"x_des": [100, 0, 0, 0, 0]})", "x_des", "angle theta = 100 rad"},
+    {"OmegaOver", R"({"x0": [0, -100.5, 0, 0, 0]})", "x0", "speed omega = -100.5 rad/s is outside [-100, 100]"},
+    {"TargetNegativeP2", R"({"x_des": [0, 0, 0, -0.5, 0]})", "x_des", "negative pressure P2"},
+    {"WuAllZero", R"({"Wu": [0, 0, 0]})", "Wu", "at least one enabled actuator (actuators \"hybrid\") needs a positive control weight"},
+    {"WuOnlyOnMaskedMotor", R"({"Wu": [0, 0, 0.1], "actuators": "pneumatic"})", "Wu", "(actuators \"pneumatic\")"},
+    {"WuOnlyOnMaskedValves", R"({"Wu": [0.1, 0.1, 0], "actuators": "motor"})", "Wu", "(actuators \"motor\")"},
+    {"NameTooLong", R"({"name": "nnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnn"})", "name", "bytes long; at most 256 are allowed"},
     {"UnknownActuators", R"({"actuators": "both"})", "actuators",
      R"(unknown value "both"; allowed: "hybrid", "motor", "pneumatic")"},
     {"UnknownSlack", R"({"slack": "soft"})", "slack", R"(allowed: "hard", "smooth")"},
@@ -230,8 +262,9 @@ Scenario awkward_scenario() {
   s.name = "case \"\xce\xb1\" \\ 1\n";
   s.model = "/tmp/my models/ankle.xml";
   s.x0 << 0.1, 1.0 / 3.0, 1e-300, -0.0, 5e-324;
-  s.x_des << -0.0, 5e-324, std::numeric_limits<double>::max(), -1.0 / 3.0, -1e-300;
-  s.Wx << 0.1, 1.0 / 3.0, 1e-300, 5e-324, -0.0;
+  // Pressures are >= 0 (-0.0 is): the awkward values are in bits, not in physics.
+  s.x_des << -0.0, 5e-324, 1.0 / 3.0, -0.0, -1e-300;
+  s.Wx << 0.1, 1.0 / 3.0, std::numeric_limits<double>::max(), 5e-324, -0.0;
   s.Wu << 1.0 / 3.0, 0.1, std::numeric_limits<double>::denorm_min();
   s.horizon_s = 0.3;
   s.dt = 0.1;
