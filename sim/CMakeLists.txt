@@ -2,6 +2,7 @@
 # disturbances and model mismatch.
 add_library(has_sim STATIC
   closed_loop.cpp
+  control_law.cpp
   disturbance.cpp
   run_mode.cpp)
 target_include_directories(has_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,11 +4,12 @@
 #include <cmath>
 
 #include "model/ankle_model.h"
+#include "sim/control_law.h"
 
 namespace has {
 namespace {
 
-// The control law of one run mode; MPC re-plans inside control().
+// One run: the control law of sim/control_law.h, with MPC re-planning in control().
 class Controller {
  public:
   Controller(const OptimalControlProblem& problem, const Trajectory& plan, DynamicsModel& planner,
@@ -17,36 +18,17 @@ class Controller {
         box_(problem.effective_bounds()) {}
 
   Control control(int k, const State& x, ClosedLoopResult* stats) {
-    if (settings_.mode == RunMode::kMpc) return mpc(k, x, stats);
-    const int last = plan_.horizon() - 1;
-    if (settings_.mode == RunMode::kOpenLoop) return plan_.controls[std::min(k, last)];
-    if (k <= last) return policy_control(plan_, k, x, box_);
-    // Past the horizon: the last gain around the final planned state.
-    const Control u = plan_.controls[last] + plan_.gains[last] * (x - plan_.states.back());
-    return u.cwiseMax(box_.lower).cwiseMin(box_.upper);
+    if (settings_.mode != RunMode::kMpc) return plan_control(settings_.mode, plan_, k, x, box_);
+    if (planned_at_ < 0 || k - planned_at_ >= settings_.replan_every) replan(k, x, stats);
+    return mpc_control(plan_, k - planned_at_, x, box_);
   }
 
  private:
-  Control mpc(int k, const State& x, ClosedLoopResult* stats) {
-    const int since = k - planned_at_;
-    if (planned_at_ < 0 || since >= settings_.replan_every) replan(k, x, stats);
-    return policy_control(plan_, k - planned_at_, x, box_);
-  }
-
-  // Shrinking, then receding horizon (ClosedLoopSettings::mpc_min_horizon_s), from
-  // the current state, warm-started with the previous plan shifted by the steps since
-  // it was made (its last control repeated where the new horizon reaches further).
   void replan(int k, const State& x, ClosedLoopResult* stats) {
     const int shift = planned_at_ < 0 ? 0 : k - planned_at_;
-    const int minimum = std::max(1, static_cast<int>(std::lround(settings_.mpc_min_horizon_s / planner_.dt())));
-    OptimalControlProblem from_here = problem_;
-    from_here.x0 = x;
-    from_here.horizon = std::max(problem_.horizon - k, std::min(minimum, problem_.horizon));
-    std::vector<Control> warm(from_here.horizon);
-    for (int j = 0; j < from_here.horizon; ++j) {
-      warm[j] = plan_.controls[std::min(j + shift, plan_.horizon() - 1)];
-    }
-    const IlqgResult r = solve_ilqg(planner_, from_here, warm, settings_.mpc_ilqg);
+    const int minimum = static_cast<int>(std::lround(settings_.mpc_min_horizon_s / planner_.dt()));
+    const MpcReplan next = mpc_replan(problem_, plan_, k, shift, x, minimum);
+    const IlqgResult r = solve_ilqg(planner_, next.problem, next.warm_start, settings_.mpc_ilqg);
     plan_ = r.plan;
     planned_at_ = k;
     ++stats->replans;

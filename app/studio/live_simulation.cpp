@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/control_law.h"
+
 namespace has::studio {
 namespace {
 
@@ -64,23 +66,11 @@ void LiveSimulation::push(double torque, double seconds) {
 
 std::optional<std::uint64_t> LiveSimulation::waiting_for() const { return pending_; }
 
-// The control law of run_closed_loop (sim/closed_loop.cpp), mode by mode.
+// The control law of sim/control_law.h, the one run_closed_loop applies.
 Control LiveSimulation::control(const State& x) {
-  const Trajectory& main = setup_.plan->result.best.plan;
-  const int last = main.horizon() - 1;
-  switch (setup_.mode) {
-    case RunMode::kOpenLoop:
-      return main.controls[std::min(k_, last)];
-    case RunMode::kFeedback: {
-      if (k_ <= last) return policy_control(main, k_, x, box_);
-      const Control u = main.controls[last] + main.gains[last] * (x - main.states.back());
-      return u.cwiseMax(box_.lower).cwiseMin(box_.upper);
-    }
-    case RunMode::kMpc:
-      break;
-  }
-  const int j = std::clamp(k_ - active_offset_, 0, active_->horizon() - 1);
-  return policy_control(*active_, j, x, box_);
+  if (setup_.mode != RunMode::kMpc)
+    return plan_control(setup_.mode, setup_.plan->result.best.plan, k_, x, box_);
+  return mpc_control(*active_, k_ - active_offset_, x, box_);
 }
 
 bool LiveSimulation::mpc_due() const {
@@ -93,21 +83,16 @@ bool LiveSimulation::mpc_due() const {
 // further): the re-plan of sim/closed_loop.cpp, posted to the planner thread.
 void LiveSimulation::post_mpc_request(const State& x) {
   const PlanRequest& main = setup_.plan->request;
-  const int full = main.problem.horizon;
-  const int minimum = std::max(1, static_cast<int>(std::lround(setup_.mpc_min_horizon_s / dt_)));
+  const int minimum = static_cast<int>(std::lround(setup_.mpc_min_horizon_s / dt_));
+  MpcReplan next = mpc_replan(main.problem, *active_, k_, k_ - active_offset_, x, minimum);
   PlanRequest request;
-  request.problem = main.problem;
-  request.problem.x0 = x;
-  request.problem.horizon = std::max(full - k_, std::min(minimum, full));
+  request.problem = std::move(next.problem);
   request.dynamics = main.dynamics;
   request.slack = main.slack;
   request.slack_width = main.slack_width;
   request.escape.enabled = false;
   request.escape.ilqg = setup_.mpc_ilqg;
-  const int shift = k_ - active_offset_;
-  request.warm_start.resize(request.problem.horizon);
-  for (int j = 0; j < request.problem.horizon; ++j)
-    request.warm_start[j] = active_->controls[std::min(j + shift, active_->horizon() - 1)];
+  request.warm_start = std::move(next.warm_start);
   pending_ = planner_->submit(std::move(request));
   last_request_step_ = k_;
   ++mpc_.requests;

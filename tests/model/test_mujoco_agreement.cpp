@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "distinct_plant.h"
 #include "model/ankle_model.h"
 #include "model/reference_dynamics.h"
 
@@ -14,7 +15,13 @@ namespace {
 
 constexpr int kSteps = 150;
 
-double max_disagreement(mjModel* m, const State& x0, std::mt19937* rng) {
+// How often each branch was active along the runs (reference states, hard law).
+struct BranchCounts {
+  int slack1 = 0, slack2 = 0, saturated = 0;
+};
+
+double max_disagreement(mjModel* m, const State& x0, std::mt19937* rng,
+                        BranchCounts* seen = nullptr) {
   const PlantParameters p = read_plant_parameters(m);
   const ControlBounds bounds = read_control_bounds(m);
   DataPtr d(mj_makeData(m));
@@ -29,6 +36,12 @@ double max_disagreement(mjModel* m, const State& x0, std::mt19937* rng) {
     }
     mj_step(m, d.get());
     x = discrete_step(p, DiscreteScheme::kMujocoEuler, m->opt.timestep, x, u);
+    if (seen) {
+      const JointTorques t = joint_torques(p, x);
+      seen->slack1 += t.h1 < 0.5;
+      seen->slack2 += t.h2 < 0.5;
+      seen->saturated += std::abs(t.tau_m) >= p.tau_m_max;
+    }
     worst = std::max(worst, (read_state(m, d.get()) - x).cwiseAbs().maxCoeff());
   }
   return worst;
@@ -59,6 +72,33 @@ TEST_P(MujocoAgreement, SimulationMatchesReferenceStepForStep) {
 
 INSTANTIATE_TEST_SUITE_P(BothSlackLaws, MujocoAgreement,
                          ::testing::Values(SlackLaw::kHard, SlackLaw::kSmooth));
+
+// The same on the distinct plant (gamma != 0, Lp != Rp, a finite tau_m_max): a bias
+// callback that reads the other string's length, or a motor limit applied wrongly,
+// shows here. The runs must pass through every branch for that to hold. 1e-9 as
+// above: both sides evaluate the same expressions in a different order.
+TEST_P(MujocoAgreement, DistinctPlantMatchesThroughEveryBranch) {
+  ModelPtr m = load_ankle_model(default_model_path());
+  PlantParameters p = test::distinct_parameters();
+  p.slack = GetParam();
+  write_plant_parameters(p, m.get());
+  std::mt19937 rng(1109);
+  double worst = 0.0;
+  BranchCounts seen;
+  std::vector<State> starts = test::branch_states();
+  for (const State& x0 : initial_states()) starts.push_back(x0);
+  for (const State& x0 : starts) {
+    for (int trial = 0; trial < 2; ++trial)
+      worst = std::max(worst, max_disagreement(m.get(), x0, &rng, &seen));
+  }
+  std::printf("distinct plant: largest disagreement %.3e; steps with string 1 slack %d, "
+              "string 2 slack %d, motor saturated %d\n",
+              worst, seen.slack1, seen.slack2, seen.saturated);
+  EXPECT_GT(seen.slack1, 0);
+  EXPECT_GT(seen.slack2, 0);
+  EXPECT_GT(seen.saturated, 0);
+  EXPECT_LT(worst, 1e-9);
+}
 
 TEST(MujocoAgreement, ExplicitEulerDiffersFromMujocoSchemeByOrderDt) {
   // The paper's scheme is a different discretisation: it must not be confused with

@@ -1,2 +1,2 @@
-has_add_test(test_sim test_closed_loop.cpp)
+has_add_test(test_sim test_closed_loop.cpp test_control_law.cpp)
 target_link_libraries(test_sim PRIVATE has_sim)

@@ -83,8 +83,14 @@ TEST(ClosedLoop, MpcHoldsTheTargetAfterTheDeadline) {
 TEST(ClosedLoop, MismatchedPlantDiffersAndFeedbackCompensates) {
   CaseOne c;
   PlantParameters off = read_plant_parameters(c.model.get());
+  // Case 1's hybrid plan drives the motor (the valves stay nearly shut), so the
+  // mismatch must reach the motor for the open loop to miss: a weaker pneumatic side
+  // alone left it at 3e-9 of terminal cost, and the old check (<=) passed with a
+  // feedback that did nothing.
   off.alpha *= 0.8;
   off.Lp *= 1.2;
+  off.ki *= 0.8;
+  off.Lm *= 1.2;
   ClosedLoopSettings settings;
   settings.plant = off;
   settings.mode = RunMode::kOpenLoop;
@@ -92,9 +98,54 @@ TEST(ClosedLoop, MismatchedPlantDiffersAndFeedbackCompensates) {
   settings.mode = RunMode::kFeedback;
   const State closed = run_closed_loop(c.model.get(), c.problem, c.plan, c.planner, settings).final_state;
   const auto error = [](const State& x) { return 100 * x[kTheta] * x[kTheta] + 20 * x[kOmega] * x[kOmega]; };
-  EXPECT_LE(error(closed), error(open));
+  // The mismatch must matter, or there is nothing to compensate: the undisturbed
+  // open loop replays the plan to 1e-9 on the matched plant (UndisturbedOpenLoop...),
+  // so a terminal cost above 1e-3 is the mismatch's doing.
+  EXPECT_GT(error(open), 1e-3);
+  // Feedback must do better, strictly: with a policy that ignores the state (L = 0)
+  // the feedback run is the open-loop run, bit for bit, and this fails.
+  EXPECT_LT(error(closed), error(open));
   // The caller's model is never changed by the simulation.
   EXPECT_DOUBLE_EQ(read_plant_parameters(c.model.get()).alpha, 100.0);
+}
+
+// Past the horizon the feedback mode keeps the last gain around the final planned
+// state. The controls reach theta and omega only a step later, so that gain sees only
+// the activations (P1, P2, i); with the paper's Wx (theta and omega only) it is zero,
+// and so is its current column on Table I's motor, whose Euler step is dead-beat
+// (dt Rm / Lm = 1: the next current does not depend on this one). Here Lm = 0.013 and
+// a terminal weight on the activations make the gain non-zero, and a simulated motor
+// with twice the counter-EMF term vc moves the current off the final planned one, so
+// the law must act after the horizon. (Found on the way: past the horizon this law
+// never corrects the angle, whatever the weights.)
+TEST(ClosedLoop, FeedbackPastTheHorizonAppliesTheLastGain) {
+  CaseOne c;
+  PlantParameters p = read_plant_parameters(c.model.get());
+  p.Lm = 0.013;
+  write_plant_parameters(p, c.model.get());
+  AnalyticDynamics planner(p, DiscreteScheme::kMujocoEuler, 0.01);
+  c.problem.cost.Wx = State(100, 20, 3, 3, 0.5);
+  const Trajectory plan = plan_best(planner, c.problem, SlackLaw::kHard, 0.01).best.plan;
+  const int N = plan.horizon(), last = N - 1;
+  ASSERT_GT(plan.gains[last].col(kCurrent).cwiseAbs().maxCoeff(), 1e-3) << "no gain on the current";
+  ClosedLoopSettings settings;
+  settings.mode = RunMode::kFeedback;
+  settings.duration_s = 2.2;
+  PlantParameters off = p;
+  off.vc *= 2.0;
+  settings.plant = off;
+  const ClosedLoopResult r = run_closed_loop(c.model.get(), c.problem, plan, planner, settings);
+  ASSERT_EQ(r.steps.size(), 220u);
+  const ControlBounds box = c.problem.effective_bounds();
+  int acted = 0;
+  for (int k = N; k < 220; ++k) {
+    const State& x = r.steps[k].x;
+    const Control expected = (plan.controls[last] + plan.gains[last] * (x - plan.states.back()))
+                                 .cwiseMax(box.lower).cwiseMin(box.upper);
+    EXPECT_LT((r.steps[k].u - expected).cwiseAbs().maxCoeff(), 1e-15) << "step " << k;
+    acted += (r.steps[k].u - plan.controls[last]).cwiseAbs().maxCoeff() > 1e-6;
+  }
+  EXPECT_GT(acted, 0) << "the law never moved the control off the last planned one";
 }
 
 TEST(ClosedLoop, MaskedControlsStayZeroInEveryMode) {

@@ -1,0 +1,31 @@
+#include "sim/control_law.h"
+
+#include <algorithm>
+
+namespace has {
+
+Control plan_control(RunMode mode, const Trajectory& plan, int k, const State& x,
+                     const ControlBounds& box) {
+  const int last = plan.horizon() - 1;
+  if (mode == RunMode::kOpenLoop) return plan.controls[std::min(k, last)];
+  if (k <= last) return policy_control(plan, k, x, box);
+  const Control u = plan.controls[last] + plan.gains[last] * (x - plan.states.back());
+  return u.cwiseMax(box.lower).cwiseMin(box.upper);
+}
+
+Control mpc_control(const Trajectory& active, int since, const State& x, const ControlBounds& box) {
+  return policy_control(active, std::clamp(since, 0, active.horizon() - 1), x, box);
+}
+
+MpcReplan mpc_replan(const OptimalControlProblem& task, const Trajectory& active, int k, int shift,
+                     const State& x, int min_horizon_steps) {
+  MpcReplan r{task, {}};
+  r.problem.x0 = x;
+  r.problem.horizon = std::max(task.horizon - k, std::min(std::max(1, min_horizon_steps), task.horizon));
+  r.warm_start.resize(r.problem.horizon);
+  for (int j = 0; j < r.problem.horizon; ++j)
+    r.warm_start[j] = active.controls[std::min(j + shift, active.horizon() - 1)];
+  return r;
+}
+
+}  // namespace has

@@ -1,0 +1,37 @@
+// The control law of the three run modes, one control step at a time: the one
+// implementation that run_closed_loop (batch: record, screenshot, tests) and the
+// studio's LiveSimulation (live, with its planner on a thread) both apply.
+//   open loop  the plan's control k; past the horizon, its last control
+//   feedback   the ILQG policy u_k + L_k (x - x_k), clamped to the box; past the
+//              horizon the last gain around the final planned state
+//   MPC        the policy of the newest plan at the steps since it was made (its last
+//              step once those run past its horizon); mpc_replan is its re-plan
+#pragma once
+
+#include <vector>
+
+#include "engine/problem.h"
+#include "engine/trajectory.h"
+#include "sim/run_mode.h"
+
+namespace has {
+
+// The control of open loop or feedback at step k of the main plan.
+Control plan_control(RunMode mode, const Trajectory& plan, int k, const State& x,
+                     const ControlBounds& box);
+
+// MPC: the control of `active`, made `since` steps ago (clamped to its horizon).
+Control mpc_control(const Trajectory& active, int since, const State& x, const ControlBounds& box);
+
+// The re-plan at step k from x: the task's horizon shrinking to its deadline while at
+// least `min_horizon_steps` remain, then that many steps, receding; warm-started with
+// `active` shifted by `shift` steps (the steps since it was made), its last control
+// repeated where the new horizon reaches further.
+struct MpcReplan {
+  OptimalControlProblem problem;
+  std::vector<Control> warm_start;
+};
+MpcReplan mpc_replan(const OptimalControlProblem& task, const Trajectory& active, int k, int shift,
+                     const State& x, int min_horizon_steps);
+
+}  // namespace has
