@@ -6,7 +6,8 @@ set -euo pipefail
 # Installed with --no-install-recommends, so every package a program comes from is
 # named here, recommended ones too: xvfb-run needs xauth, which xvfb only recommends.
 # tests/scripts/check_package_list.sh fails when a program the tests or scripts call
-# comes from a package missing here.
+# comes from a package missing here. clang-14 and its runtime libraries build the
+# libFuzzer harnesses (scripts/fuzz.sh); the ASan and TSan builds use GCC's own.
 packages=(
   build-essential cmake pkg-config
   libmujoco-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
@@ -15,6 +16,7 @@ packages=(
   libglfw3-dev libimgui-dev libstb-dev libosmesa6-dev
   ffmpeg xvfb xauth
   libgtest-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -1,13 +1,32 @@
 #!/usr/bin/env bash
 # Sets up, builds and runs every test: the README's second command and what CI runs.
-# The planner-thread tests also run under ThreadSanitizer (build-tsan/); the full
-# suite runs last, through ctest.
+#   1. the whole suite with ctest (build/), which includes the planner-thread tests
+#      under ThreadSanitizer (the ctest entry builds them in build-tsan/);
+#   2. the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer
+#      (build-asan/, every finding fatal, OSMesa's own leaks suppressed);
+#   3. the libFuzzer harnesses, FUZZ_SECONDS (default 30) each (scripts/fuzz.sh).
+# Each step prints how long it took; docs/testing.md has the measured times.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
-cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHAS_TSAN=ON -DHAS_BUILD_BENCHMARKS=OFF
-cmake --build build-tsan -j2 --target test_planner
-TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ./build-tsan/tests/planner/test_planner
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHAS_BUILD_TESTS=ON -DHAS_BUILD_BENCHMARKS=ON
-cmake --build build -j2
-ctest --test-dir build --output-on-failure -j2
+step() {  # step NAME COMMAND...: runs it and reports its wall time
+  local name=$1 start=$SECONDS
+  shift
+  echo "=== $name"
+  "$@"
+  echo "=== $name: $(( (SECONDS - start) / 60 )) min $(( (SECONDS - start) % 60 )) s"
+}
+release() {
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHAS_BUILD_TESTS=ON -DHAS_BUILD_BENCHMARKS=ON
+  cmake --build build -j2
+  ctest --test-dir build --output-on-failure -j2
+}
+sanitized() {
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHAS_ASAN=ON -DHAS_BUILD_TESTS=ON \
+    -DHAS_BUILD_BENCHMARKS=OFF
+  cmake --build build-asan -j2
+  ctest --test-dir build-asan --output-on-failure -j2
+}
+step setup bash scripts/setup.sh
+step "suite (Release, with the TSan planner tests)" release
+step "suite under ASan + UBSan" sanitized
+step fuzzers bash scripts/fuzz.sh "${FUZZ_SECONDS:-30}"

@@ -8,9 +8,16 @@ function(has_add_test name)
   target_compile_definitions(${name} PRIVATE HAS_ASSET_DIR="${HAS_ASSET_DIR}"
                                              HAS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(HAS_ASAN)
+    # The environment of every test and of the programs it starts (hybrid-studio).
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
+add_subdirectory(files)
 add_subdirectory(model)
 add_subdirectory(engine)
 add_subdirectory(scenario)
@@ -25,3 +32,14 @@ add_subdirectory(studio)
 # (a fresh Debian 12 has none of them; recommended packages are not installed).
 add_test(NAME SetupScript.NamesThePackageOfEveryProgramTheTestsCall
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_package_list.sh ${PROJECT_SOURCE_DIR})
+
+# The planner-thread tests under ThreadSanitizer, from this ctest: the entry builds
+# them in build-tsan/ beside the sources (incrementally; configured on first use) and
+# runs them with halt_on_error, so an unlocked publish fails ctest itself, not only
+# scripts/test.sh. Not registered inside a sanitizer build (no nesting).
+if(NOT HAS_TSAN AND NOT HAS_ASAN)
+  add_test(NAME PlannerThread.TestsPassUnderThreadSanitizer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_tsan_planner_tests.sh
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/build-tsan)
+  set_tests_properties(PlannerThread.TestsPassUnderThreadSanitizer PROPERTIES TIMEOUT 2400)
+endif()

@@ -15,7 +15,7 @@ cd "$root" || exit 2
 # Names distinct enough to match only calls (GNU parallel is matched by its --jobs-file
 # style flags in the sweep scripts, not by the English word).
 programs=(xvfb-run Xvfb ffmpeg ffprobe xdotool xwd sbatch slurmctld slurmd munged
-          debootstrap)
+          debootstrap clang-14 clang++-14)
 search_dirs=(tests scripts .ci app render sim engine model scenario plot bench)
 failures=0
 checked=0
