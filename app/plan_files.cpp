@@ -45,9 +45,15 @@ const std::vector<std::string> kPlanFileNames = {"summary.json", "trajectory.csv
 // that holds one is refused, naming the key, rather than written.
 void check_finite_numbers(const nlohmann::json& j, const std::string& where) {
   if (j.is_number_float() && !std::isfinite(j.get<double>()))
-    throw OutputError("summary.json: " + where + " is not finite; a plan that is not finite is not written");
-  if (j.is_object()) for (const auto& item : j.items()) check_finite_numbers(item.value(), where + "." + item.key());
-  if (j.is_array()) for (std::size_t k = 0; k < j.size(); ++k) check_finite_numbers(j[k], where + "[" + std::to_string(k) + "]");
+    throw OutputError("summary.json: " + where +
+                      " is not finite; a plan that is not finite is not written");
+  if (j.is_object()) {
+    for (const auto& item : j.items()) check_finite_numbers(item.value(), where + "." + item.key());
+  }
+  if (j.is_array()) {
+    for (std::size_t k = 0; k < j.size(); ++k)
+      check_finite_numbers(j[k], where + "[" + std::to_string(k) + "]");
+  }
 }
 
 [[noreturn]] void throw_output_error(const std::string& folder, const files::FileError& e) {

@@ -256,5 +256,24 @@ TEST(WritePlanFiles, AFolderUnderAFileThrowsOutputErrorNamingIt) {
   EXPECT_EQ(test::read_text(file), "x");
 }
 
+// nlohmann writes NaN and inf as null, which reads back as no number at all: a
+// summary holding one is refused, naming the key, and the old pair stays.
+TEST(WritePlanFiles, ANonFiniteNumberIsRefusedNotWrittenAsNull) {
+  const Planned& p = planned();
+  test::TempFolder tmp;
+  const std::string folder = tmp / "out";
+  write_plan_files(p.outcome, folder);
+  PlanOutcome bad = p.outcome;
+  bad.result.best.cost = std::numeric_limits<double>::infinity();
+  try {
+    write_plan_files(bad, folder);
+    FAIL() << "no OutputError";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("summary.cost is not finite"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(test::read_text(folder + "/summary.json"), p.summary);
+  EXPECT_EQ(test::read_text(folder + "/trajectory.csv"), p.csv);
+}
+
 }  // namespace
 }  // namespace has
