@@ -27,8 +27,10 @@ sanitized() {
   # The windowed studio under Xvfb is left out here: the GLX driver that GLFW loads
   # leaks 112 bytes and is unloaded before LeakSanitizer reports, so its frames are
   # "<unknown module>" and cannot be suppressed by name (docs/testing.md). It runs in
-  # the Release suite; the headless studio runs here.
-  ctest --test-dir build-asan --output-on-failure -j2 \
+  # the Release suite; the headless studio runs here. The optimality tests (label
+  # optimality: minutes of IPOPT, no code of ours that the other tests do not run)
+  # run in the Release suite only.
+  ctest --test-dir build-asan --output-on-failure -j2 -LE optimality \
     -E 'StudioExecutable.AScriptedSessionInAWindowUnderXvfbShowsPanelAndScene'
 }
 step setup bash scripts/setup.sh

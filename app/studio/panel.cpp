@@ -188,6 +188,12 @@ void StudioPanel::plan_section(StudioSession& session, PanelState& state) {
     ImGui::Text("plan #%llu  %s  cost %.4g", static_cast<unsigned long long>(plan->request_id),
                 std::string(to_string(plan->request.problem.actuators)).c_str(), best.cost);
     ImGui::Text("%s in %.1f ms", count_text(best.iterations, "ILQG iteration").c_str(), best.solve_ms);
+    if (ImGui::IsItemHovered()) {
+      // MJPC's timing breakdown of the winning start's last stage.
+      const IlqgTiming& t = best.timing;
+      ImGui::SetTooltip("rollout %.2f ms, derivatives %.2f ms,\nbackward pass %.2f ms, line search %.2f ms",
+                        t.rollout_ms, t.derivatives_ms, t.backward_ms, t.line_search_ms);
+    }
     ImGui::TextUnformatted(termination_text(best.termination).c_str());
     note(state, "termination");
     ImGui::Text("%s", best_start_text(plan->result.best_start, plan->result.starts.size(), plan->result.total_ms).c_str());
