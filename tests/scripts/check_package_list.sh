@@ -14,8 +14,9 @@ cd "$root" || exit 2
 
 # Names distinct enough to match only calls (GNU parallel is matched by its --jobs-file
 # style flags in the sweep scripts, not by the English word).
-programs=(xvfb-run Xvfb ffmpeg ffprobe xdotool xwd sbatch slurmctld slurmd munged
-          debootstrap clang-14 clang++-14)
+# The programs this project runs today; a new one (a cluster scheduler, a screen
+# grabber) is added here when the tree starts calling it.
+programs=(xvfb-run Xvfb ffmpeg ffprobe xdotool clang-14 clang++-14)
 search_dirs=(tests scripts .ci app render sim engine model scenario plot bench)
 failures=0
 checked=0
