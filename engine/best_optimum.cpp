@@ -1,6 +1,7 @@
 #include "engine/best_optimum.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -22,6 +23,18 @@ struct Solved {
   IlqgResult result;
   int iterations = 0;
 };
+
+// A start whose rollout diverged has no cost to compare (it reports the initial 0):
+// any finite plan beats it.
+bool usable(const IlqgResult& r) {
+  return r.termination != IlqgTermination::kNonFiniteStart && std::isfinite(r.cost);
+}
+
+// Whether `r` (listed at `index`) replaces `best` (listed at `best_index`).
+bool beats(const IlqgResult& r, std::size_t index, const IlqgResult& best, std::size_t best_index) {
+  if (usable(r) != usable(best)) return usable(r);
+  return r.cost < best.cost || (r.cost == best.cost && index < best_index);
+}
 
 // One start: continuation through the smooth widths, then the requested law.
 Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalControlProblem& problem,
@@ -126,9 +139,7 @@ class Outcome {
     result_.budget_exhausted |= r.termination == IlqgTermination::kTimeBudget;
     if (r.termination == IlqgTermination::kCancelled) return;
     result_.starts.push_back({label, r.cost, solved.iterations, r.termination});
-    const bool better = !have_best_ || r.cost < result_.best.cost ||
-                        (r.cost == result_.best.cost && index < best_index_);
-    if (!better) return;
+    if (have_best_ && !beats(r, index, result_.best, best_index_)) return;
     have_best_ = true;
     best_index_ = index;
     result_.best = std::move(r);
@@ -157,18 +168,16 @@ class Outcome {
 struct SiblingBest {
   std::mutex mutex;
   bool have = false;
-  double cost = 0.0;
+  IlqgResult best;
   std::size_t index = 0;
-  std::vector<Control> controls;
 
-  void consider(std::size_t k, const IlqgResult& r) {
-    if (r.termination == IlqgTermination::kCancelled) return;
+  void consider(std::size_t k, IlqgResult&& r) {
+    if (r.termination == IlqgTermination::kCancelled || !usable(r)) return;
     std::lock_guard<std::mutex> lock(mutex);
-    if (have && (r.cost > cost || (r.cost == cost && k > index))) return;
+    if (have && !beats(r, k, best, index)) return;
     have = true;
-    cost = r.cost;
+    best = std::move(r);
     index = k;
-    controls = r.plan.controls;
   }
 };
 
@@ -248,7 +257,7 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
     if (!sibling_best[s].have) continue;  // cancelled
     phase_two.run([&, s] {
       Start warm{"from " + std::string(to_string(others[s])), {}, false, {}};
-      for (const Control& u : sibling_best[s].controls) warm.controls.push_back(apply_mask(problem.actuators, u));
+      for (const Control& u : sibling_best[s].best.plan.controls) warm.controls.push_back(apply_mask(problem.actuators, u));
       const IlqgOptions ilqg = with_hooks(options, hooks, start, warm.label);
       outcome.finish(own.size() + s, warm.label,
                      solve_with_continuation(dynamics, problem, law, width, options, ilqg, warm));
