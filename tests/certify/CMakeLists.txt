@@ -5,6 +5,7 @@ target_link_libraries(test_certify PRIVATE has_certify has_engine)
 
 # The default plan against the certificate on the paper's twelve runs (issue 8's fixed
 # subset). Minutes of IPOPT: labelled so that sanitizer runs can leave it out.
-has_add_test(test_plan_optimality test_plan_optimality.cpp)
-target_link_libraries(test_plan_optimality PRIVATE has_app)
-set_property(DIRECTORY APPEND PROPERTY TEST_LABELS optimality)
+add_executable(test_plan_optimality test_plan_optimality.cpp)
+target_compile_options(test_plan_optimality PRIVATE ${HAS_WARNINGS})
+target_link_libraries(test_plan_optimality PRIVATE has_app GTest::gtest_main)
+gtest_discover_tests(test_plan_optimality DISCOVERY_TIMEOUT 60 PROPERTIES LABELS optimality)
