@@ -24,14 +24,15 @@ sanitized() {
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHAS_ASAN=ON -DHAS_BUILD_TESTS=ON \
     -DHAS_BUILD_BENCHMARKS=OFF
   cmake --build build-asan -j2
-  # The windowed studio under Xvfb is left out here: the GLX driver that GLFW loads
+  # The windowed studio under Xvfb (the scripted window session and the xdotool
+  # typing test) is left out here: the GLX driver that GLFW loads
   # leaks 112 bytes and is unloaded before LeakSanitizer reports, so its frames are
   # "<unknown module>" and cannot be suppressed by name (docs/testing.md). It runs in
   # the Release suite; the headless studio runs here. The optimality tests (label
   # optimality: minutes of IPOPT, no code of ours that the other tests do not run)
   # run in the Release suite only.
   ctest --test-dir build-asan --output-on-failure -j2 -LE optimality \
-    -E 'StudioExecutable.AScriptedSessionInAWindowUnderXvfbShowsPanelAndScene'
+    -E 'StudioExecutable.AScriptedSessionInAWindowUnderXvfbShowsPanelAndScene|StudioUi.KeysTypedWithXdotoolAtThreeFramesASecondAreAllApplied'
 }
 step setup bash scripts/setup.sh
 step "suite (Release, with the TSan planner tests)" release
