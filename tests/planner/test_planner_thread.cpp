@@ -127,8 +127,11 @@ TEST(PlannerThread, ShutdownDuringASolveStopsItAtTheNextIteration) {
   while (steps->load() < 1000) std::this_thread::yield();  // the solve is under way
   planner->stop();
   const long at_stop = steps->load();
-  // 1000 evaluations are a few rollouts, before any start has finished: nothing to publish.
-  EXPECT_EQ(planner->latest(), nullptr);
+  // The stopped search never publishes a final plan; a start that finished before the
+  // stop may have left its plan (anytime), marked as not final.
+  if (const auto published = planner->latest()) {
+    EXPECT_FALSE(published->final);
+  }
   planner.reset();
   // Stopping costs at most one more ILQG iteration (a few line-search rollouts).
   EXPECT_LT(at_stop, full_steps->load() / 4) << "full plan: " << full_steps->load();
