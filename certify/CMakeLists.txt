@@ -7,6 +7,7 @@ add_library(has_certify STATIC
   certificate.cpp
   certificate_starts.cpp
   ipopt_solve.cpp
+  mode_polish.cpp
   reduced_gradient.cpp
   transcription_nlp.cpp
   transcription_problem.cpp)

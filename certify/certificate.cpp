@@ -157,6 +157,42 @@ void add_cross_starts(const TranscriptionProblem& problem, const CertifyOptions&
   }
 }
 
+// The mode-schedule polish of the cheapest distinct starts and of the ILQG plan itself
+// (not of IPOPT's output from it, which can be worse), appended to `runs` as starts of
+// their own.
+void polish_cheapest_runs(const TranscriptionProblem& problem, const CertifyOptions& options,
+                          const std::vector<Control>* ilqg_controls,
+                          std::vector<StartRun>* runs, CertifyResult* result) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < runs->size(); ++i) {
+    const CertifyStart& r = (*runs)[i].report;
+    if (!r.kept_stage.empty() && r.status.rfind("same as", 0) != 0) order.push_back(i);
+  }
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return (*runs)[a].report.cost < (*runs)[b].report.cost;
+  });
+  std::vector<std::pair<std::string, const std::vector<Control>*>> chosen;
+  if (ilqg_controls) chosen.push_back({"ilqg plan", ilqg_controls});
+  for (std::size_t i : order) {
+    if (static_cast<int>(chosen.size()) >= options.polished_starts + (ilqg_controls ? 1 : 0)) break;
+    chosen.push_back({(*runs)[i].report.label, &(*runs)[i].kept.point.controls});
+  }
+  std::vector<StartRun> polished_runs;
+  for (const auto& [label, controls] : chosen) {
+    const ModePolishResult polished = polish_mode_schedule(problem, *controls, options.polish);
+    StartRun run;
+    run.report = {"modes of " + label, polished.cost, polished.cost, "hard, modes fixed",
+                  polished.status, polished.iterations, polished.ms};
+    run.kept.point = {roll_out(problem, problem.plant, polished.controls), polished.controls};
+    run.kept.objective = polished.cost;
+    run.kept.status = polished.status;
+    run.kept.kkt = polished.kkt;
+    result->starts.push_back(run.report);
+    polished_runs.push_back(std::move(run));
+  }
+  for (StartRun& run : polished_runs) runs->push_back(std::move(run));
+}
+
 // Fills the result's best from the cheapest start (by re-rolled cost).
 void take_best(const TranscriptionProblem& problem, const std::vector<StartRun>& runs,
                CertifyResult* result) {
@@ -202,6 +238,9 @@ CertifyResult certify(const TranscriptionProblem& problem,
     const StageSolution* seed = i >= first_cross ? &seeds[i - first_cross] : nullptr;
     runs.push_back(run_start(problem, starts[i].warm ? polish : stages, starts[i], runs, seed));
     result.starts.push_back(runs.back().report);
+  }
+  if (options.mode_polish && problem.plant.slack == SlackLaw::kHard) {
+    polish_cheapest_runs(problem, options, ilqg_controls, &runs, &result);
   }
   take_best(problem, runs, &result);
   if (ilqg_controls) {

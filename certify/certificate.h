@@ -17,6 +17,7 @@
 
 #include "certify/certificate_starts.h"
 #include "certify/ipopt_solve.h"
+#include "certify/mode_polish.h"
 #include "certify/transcription_problem.h"
 
 namespace has {
@@ -28,12 +29,19 @@ struct CertifyOptions {
   // A smooth stage converges in 20 to 60 iterations on the paper's runs; a hard-flag
   // stage that has not converged by 100 is cycling on the flag's jumps (more
   // iterations did not lower the re-rolled cost, docs/certificate.md).
+  // The caps are CPU seconds of the solving thread (ipopt_solve.h).
   SolveSettings stage = {1e-8, 1e-8, 100, 1.0};          // the continuation stages
   SolveSettings final_stage = {1e-10, 1e-10, 100, 1.5};  // under the requested law
   StartOptions starts;
   // For the hybrid: certify the motor-only and pneumatic-only problems first and
   // start from their optima too ("from motor", "from pneumatic").
   bool cross_starts = true;
+  // Under the hard law: the mode-schedule polish (certify/mode_polish.h) of the
+  // cheapest `polished_starts` distinct starts and of the ILQG plan, each reported as
+  // a start "modes of LABEL".
+  bool mode_polish = true;
+  int polished_starts = 2;
+  ModePolishOptions polish;
 };
 
 struct CertifyStart {

@@ -1,5 +1,7 @@
 #include "certify/ipopt_solve.h"
 
+#include <time.h>
+
 #include <chrono>
 #include <mutex>
 #include <sstream>
@@ -11,24 +13,32 @@
 
 namespace has {
 
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 StageSolution solve_transcription(const TranscriptionProblem& problem,
                                   const PlantParameters& stage_plant,
                                   const TranscriptionGuess& guess, const SolveSettings& settings,
-                                  const Multipliers* warm) {
+                                  const Multipliers* warm, const ModeSchedule* modes) {
   if (static_cast<int>(guess.controls.size()) != problem.horizon ||
       static_cast<int>(guess.states.size()) != problem.horizon + 1) {
     throw std::invalid_argument("solve_transcription: the guess does not match the horizon");
   }
+  if (modes && static_cast<int>(modes->taut.size()) != problem.horizon) {
+    throw std::invalid_argument("solve_transcription: the mode schedule does not match the horizon");
+  }
   // Debian's sequential MUMPS keeps global state and is not known to be thread-safe:
-  // concurrent callers (a benchmark's worker threads) take turns. The clock starts
-  // once the turn has come, so waiting does not eat the wall-time cap.
+  // concurrent callers (a benchmark's worker threads) take turns. The clocks start
+  // once the turn has come, so waiting does not eat the cap.
   static std::mutex mumps;
   const std::lock_guard<std::mutex> one_solve_at_a_time(mumps);
   const auto start = std::chrono::steady_clock::now();
-  const auto deadline =
-      start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                  std::chrono::duration<double>(settings.max_seconds));
-  Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(problem, stage_plant, guess, warm, deadline);
+  const double cpu_deadline = thread_cpu_seconds() + settings.max_cpu_seconds;
+  Ipopt::SmartPtr<TranscriptionNlp> nlp =
+      new TranscriptionNlp(problem, stage_plant, guess, warm, modes, cpu_deadline);
 
   // No console journal and no ipopt.opt: the application stays silent.
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);

@@ -5,6 +5,7 @@
 // so threads gain nothing but do no harm.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,23 @@ struct SolveSettings {
   double tol = 1e-10;         // IPOPT tol (scaled NLP error)
   double constr_viol_tol = 1e-10;
   int max_iterations = 400;
-  double max_seconds = 2.0;   // wall time, checked every iteration
+  // CPU time of the solving thread, checked every iteration: unlike a wall-time cap
+  // it does not cut a solve short because other processes share the cores.
+  double max_cpu_seconds = 2.0;
 };
+
+// A mode of the hard string law along the horizon: which strings are taut at each
+// knot (knot 0's follow from x0). Under a schedule the NLP's dynamics use these flags
+// (SlackLaw::kGiven, smooth) and it gains the constraints that make each knot's
+// state consistent with them: margin_i(x_k) >= kModeMargin where taut, <= -kModeMargin
+// where slack (the margins are linear in x). A feasible point of it is a trajectory
+// of the hard law.
+struct ModeSchedule {
+  std::vector<std::array<bool, 2>> taut;  // N entries, muscle 1 and muscle 2
+};
+// Kept off the switch point by more than IPOPT's bound relaxation (1e-8 relative) and
+// the defects (1e-10), so that a re-roll under the hard law sees the same flags.
+inline constexpr double kModeMargin = 1e-7;
 
 // IPOPT's multipliers at a final iterate, to warm-start the next solve from:
 // bounds (n each) and constraints (m).
@@ -43,7 +59,7 @@ struct KktResiduals {
 struct StageSolution {
   TranscriptionGuess point;    // IPOPT's final iterate
   double objective = 0.0;      // V at that iterate (constraints may be violated)
-  std::string status;          // "success", "max_iterations", "wall_time", ...
+  std::string status;          // "success", "max_iterations", "cpu_time", ...
   bool success = false;        // IPOPT's SUCCESS (tol met)
   int iterations = 0;
   double ms = 0.0;
@@ -51,14 +67,20 @@ struct StageSolution {
   Multipliers multipliers;
 };
 
+// CPU seconds the calling thread has used (CLOCK_THREAD_CPUTIME_ID).
+double thread_cpu_seconds();
+
 // Cold (warm == null): IPOPT's own initialisation, which moves the guess into the
 // interior of the box and starts the barrier at mu 0.1, a global-ish first look.
 // Warm: the guess and these multipliers kept as they are (bound pushes 1e-9) and the
 // barrier started at mu 1e-6, a local polish that stays in the guess's basin. A warm
-// solve with empty multipliers starts them from IPOPT's defaults.
+// solve with empty multipliers starts them from IPOPT's defaults. With `modes`, the
+// stage plant's slack law is replaced by the schedule (ModeSchedule); its multipliers
+// are then not those of the schedule-free NLP (more constraints).
 StageSolution solve_transcription(const TranscriptionProblem& problem,
                                   const PlantParameters& stage_plant,
                                   const TranscriptionGuess& guess, const SolveSettings& settings,
-                                  const Multipliers* warm = nullptr);
+                                  const Multipliers* warm = nullptr,
+                                  const ModeSchedule* modes = nullptr);
 
 }  // namespace has

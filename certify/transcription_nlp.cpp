@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "model/muscle.h"
 #include "model/step_second_derivatives.h"
 
 namespace has {
@@ -43,7 +44,7 @@ std::string status_name(Ipopt::SolverReturn status, bool deadline_hit) {
     case Ipopt::STOP_AT_TINY_STEP: return "tiny_step";
     case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "acceptable";
     case Ipopt::LOCAL_INFEASIBILITY: return "local_infeasibility";
-    case Ipopt::USER_REQUESTED_STOP: return deadline_hit ? "wall_time" : "user_stop";
+    case Ipopt::USER_REQUESTED_STOP: return deadline_hit ? "cpu_time" : "user_stop";
     case Ipopt::DIVERGING_ITERATES: return "diverging";
     case Ipopt::RESTORATION_FAILURE: return "restoration_failure";
     case Ipopt::ERROR_IN_STEP_COMPUTATION: return "step_error";
@@ -57,16 +58,26 @@ std::string status_name(Ipopt::SolverReturn status, bool deadline_hit) {
 TranscriptionNlp::TranscriptionNlp(const TranscriptionProblem& problem,
                                    const PlantParameters& stage_plant,
                                    const TranscriptionGuess& guess, const Multipliers* warm,
-                                   std::chrono::steady_clock::time_point deadline)
+                                   const ModeSchedule* modes, double cpu_deadline)
     : problem_(problem),
       plant_(stage_plant),
+      knot_plant_(stage_plant),
       guess_(guess),
       warm_(warm ? *warm : Multipliers{}),
-      deadline_(deadline),
+      modes_(modes ? *modes : ModeSchedule{}),
+      cpu_deadline_(cpu_deadline),
       horizon_(problem.horizon),
       a_pattern_(state_jacobian_pattern(problem.scheme)),
       b_pattern_(control_jacobian_pattern()),
-      h_pattern_(step_hessian_pattern()) {}
+      h_pattern_(step_hessian_pattern()) {
+  knot_plant_.slack = SlackLaw::kGiven;
+}
+
+const PlantParameters& TranscriptionNlp::plant_at(int k) {
+  if (modes_.taut.empty()) return plant_;
+  for (int i = 0; i < 2; ++i) knot_plant_.given_flags[i] = modes_.taut[k][i] ? 1.0 : 0.0;
+  return knot_plant_;
+}
 
 State TranscriptionNlp::state_at(const Ipopt::Number* z, int k) const {
   if (k == 0) return problem_.x0;
@@ -81,9 +92,9 @@ bool TranscriptionNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Ind
                                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
   const int N = horizon_;
   n = N * (kStateDim + kControlDim);
-  m = N * kStateDim;
+  m = N * kStateDim + mode_rows();
   nnz_jac_g = N * (kStateDim + static_cast<int>(b_pattern_.size())) +
-              (N - 1) * static_cast<int>(a_pattern_.size());
+              (N - 1) * static_cast<int>(a_pattern_.size()) + 2 * mode_rows();
   nnz_h_lag = (N - 1) * static_cast<int>(h_pattern_.size()) + kStateDim + N * kControlDim;
   index_style = C_STYLE;
   return true;
@@ -102,8 +113,17 @@ bool TranscriptionNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt
       x_u[control_index(k) + j] = box.upper[j];
     }
   }
-  for (int i = 0; i < m; ++i) g_l[i] = g_u[i] = 0.0;
-  return n == control_index(horizon_);
+  const int dynamics_rows = horizon_ * kStateDim;
+  for (int i = 0; i < dynamics_rows; ++i) g_l[i] = g_u[i] = 0.0;
+  for (int k = 1; k < horizon_ && mode_rows() > 0; ++k) {
+    for (int i = 0; i < 2; ++i) {
+      const int row = dynamics_rows + 2 * (k - 1) + i;
+      const bool taut = modes_.taut[k][i];
+      g_l[row] = taut ? kModeMargin : -kInfinity;
+      g_u[row] = taut ? kInfinity : -kModeMargin;
+    }
+  }
+  return n == control_index(horizon_) && m == dynamics_rows + mode_rows();
 }
 
 bool TranscriptionNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x,
@@ -157,8 +177,14 @@ bool TranscriptionNlp::eval_g(Ipopt::Index /*n*/, const Ipopt::Number* z, bool /
                               Ipopt::Index /*m*/, Ipopt::Number* g) {
   for (int k = 0; k < horizon_; ++k) {
     const State next =
-        discrete_step(plant_, problem_.scheme, problem_.dt, state_at(z, k), control_at(z, k));
+        discrete_step(plant_at(k), problem_.scheme, problem_.dt, state_at(z, k), control_at(z, k));
     Eigen::Map<State>(g + k * kStateDim) = state_at(z, k + 1) - next;
+  }
+  for (int k = 1; k < horizon_ && mode_rows() > 0; ++k) {
+    const State x = state_at(z, k);
+    const double theta_length = plant_.r * x[kTheta];  // muscle 1's side; -r theta for 2
+    g[horizon_ * kStateDim + 2 * (k - 1)] = string_margin(plant_, x[kP1], theta_length);
+    g[horizon_ * kStateDim + 2 * (k - 1) + 1] = string_margin(plant_, x[kP2], -theta_length);
   }
   return true;
 }
@@ -185,17 +211,33 @@ bool TranscriptionNlp::eval_jac_g(Ipopt::Index /*n*/, const Ipopt::Number* z, bo
         jCol[e++] = control_index(k) + c;
       }
     }
+    for (int k = 1; k < horizon_ && mode_rows() > 0; ++k) {
+      for (int i = 0; i < 2; ++i) {
+        const int row = horizon_ * kStateDim + 2 * (k - 1) + i;
+        iRow[e] = row;
+        jCol[e++] = state_index(k) + kTheta;
+        iRow[e] = row;
+        jCol[e++] = state_index(k) + (i == 0 ? kP1 : kP2);
+      }
+    }
     return e == nele_jac;
   }
   StateMatrix A;
   ControlMatrix B;
   for (int k = 0; k < horizon_; ++k) {
-    discrete_step(plant_, problem_.scheme, problem_.dt, state_at(z, k), control_at(z, k), &A, &B);
+    discrete_step(plant_at(k), problem_.scheme, problem_.dt, state_at(z, k), control_at(z, k), &A, &B);
     for (int i = 0; i < kStateDim; ++i) values[e++] = 1.0;
     if (k >= 1) {
       for (const auto& [r, c] : a_pattern_) values[e++] = -A(r, c);
     }
     for (const auto& [r, c] : b_pattern_) values[e++] = -B(r, c);
+  }
+  // margin_i = L0 keps P_i -+ r theta (model/muscle.h): linear, no Hessian term.
+  for (int k = 1; k < horizon_ && mode_rows() > 0; ++k) {
+    for (double side : {1.0, -1.0}) {
+      values[e++] = -side * plant_.r;
+      values[e++] = plant_.L0 * plant_.keps;
+    }
   }
   return e == nele_jac;
 }
@@ -222,7 +264,7 @@ bool TranscriptionNlp::eval_h(Ipopt::Index /*n*/, const Ipopt::Number* z, bool /
   }
   for (int k = 1; k < horizon_; ++k) {
     const State multiplier = Eigen::Map<const State>(lambda + k * kStateDim);
-    const StepHessian H = step_hessian(plant_, problem_.scheme, problem_.dt, state_at(z, k),
+    const StepHessian H = step_hessian(plant_at(k), problem_.scheme, problem_.dt, state_at(z, k),
                                        control_at(z, k), multiplier);
     for (const auto& [r, c] : h_pattern_) values[e++] = -H(r, c);
   }
@@ -266,7 +308,7 @@ bool TranscriptionNlp::intermediate_callback(
     Ipopt::Number /*d_norm*/, Ipopt::Number /*regularization_size*/, Ipopt::Number /*alpha_du*/,
     Ipopt::Number /*alpha_pr*/, Ipopt::Index /*ls_trials*/, const Ipopt::IpoptData* /*ip_data*/,
     Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) {
-  deadline_hit_ = std::chrono::steady_clock::now() > deadline_;
+  deadline_hit_ = thread_cpu_seconds() > cpu_deadline_;
   return !deadline_hit_;
 }
 

@@ -4,11 +4,12 @@
 // with F = discrete_step under the stage's plant (its slack law and width), the
 // constraint Jacobian from the exact A_k, B_k on their structural pattern, and the
 // exact Hessian of the Lagrangian from model/step_second_derivatives.h. Masked
-// controls are fixed variables (bounds [0, 0]). Internal to certify/: callers use
+// controls are fixed variables (bounds [0, 0]). With a ModeSchedule the step uses the
+// schedule's flags at each knot and the rows g_{N*5 + 2(k-1) + i} = margin_i(x_k),
+// k = 1 .. N-1, hold the states to them (ipopt_solve.h). Internal to certify/: callers use
 // solve_transcription (certify/ipopt_solve.h).
 #pragma once
 
-#include <chrono>
 #include <utility>
 #include <vector>
 
@@ -23,7 +24,7 @@ class TranscriptionNlp : public Ipopt::TNLP {
  public:
   TranscriptionNlp(const TranscriptionProblem& problem, const PlantParameters& stage_plant,
                    const TranscriptionGuess& guess, const Multipliers* warm,
-                   std::chrono::steady_clock::time_point deadline);
+                   const ModeSchedule* modes, double cpu_deadline);
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -67,12 +68,17 @@ class TranscriptionNlp : public Ipopt::TNLP {
   int control_index(int k) const { return horizon_ * kStateDim + k * kControlDim; }
   State state_at(const Ipopt::Number* z, int k) const;
   Control control_at(const Ipopt::Number* z, int k) const;
+  // The plant of step k: the stage's, or with the schedule's flags at knot k.
+  const PlantParameters& plant_at(int k);
+  int mode_rows() const { return modes_.taut.empty() ? 0 : 2 * (horizon_ - 1); }
 
   const TranscriptionProblem& problem_;
   PlantParameters plant_;
+  PlantParameters knot_plant_;  // plant_ under kGiven, its flags set per knot
   TranscriptionGuess guess_;
   Multipliers warm_;  // empty: IPOPT initialises the multipliers
-  std::chrono::steady_clock::time_point deadline_;
+  ModeSchedule modes_;  // empty: the stage plant's own slack law
+  double cpu_deadline_;  // thread CPU seconds (ipopt_solve.h)
   int horizon_;
   // Structural non-zeros of A = dF/dx and B = dF/du, and of one x-block of the
   // Lagrangian Hessian (lower triangle), as (row, column) pairs.

@@ -185,6 +185,9 @@ PlantParameters read_plant_parameters(const mjModel* m) {
 void write_plant_parameters(const PlantParameters& p, mjModel* m) {
   const std::string problem = check_plant_parameters(p);
   if (!problem.empty()) throw ModelError(problem);
+  if (p.slack == SlackLaw::kGiven) {
+    throw ModelError("the given slack law (a fixed mode) has no MJCF form: use hard or smooth");
+  }
   for (int id : {kValve1, kValve2}) {
     mjtNum* dyn = m->actuator_dynprm + id * mjNDYN;
     mjtNum* gain = m->actuator_gainprm + id * mjNGAIN;

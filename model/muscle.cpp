@@ -16,6 +16,11 @@ SlackFlag slack_flag(SlackLaw law, double width, double margin) {
   return {h, h * (1.0 - h) / width};
 }
 
+SlackFlag string_flag(const PlantParameters& p, int muscle, double margin) {
+  if (p.slack == SlackLaw::kGiven) return {p.given_flags[muscle], 0.0};
+  return slack_flag(p.slack, p.slack_width, margin);
+}
+
 MuscleCurve muscle_curve(const PlantParameters& p, double pressure) {
   const double contraction = 1.0 - p.keps * pressure;  // 1 - eps
   const double force =
@@ -25,10 +30,9 @@ MuscleCurve muscle_curve(const PlantParameters& p, double pressure) {
   return {force, slope};
 }
 
-MuscleForce muscle_force(const PlantParameters& p, double pressure, double length) {
+MuscleForce muscle_force(const PlantParameters& p, int muscle, double pressure, double length) {
   const MuscleCurve curve = muscle_curve(p, pressure);
-  const SlackFlag flag =
-      slack_flag(p.slack, p.slack_width, string_margin(p, pressure, length));
+  const SlackFlag flag = string_flag(p, muscle, string_margin(p, pressure, length));
   const double dmargin_dP = p.L0 * p.keps;
   return {flag.h * curve.force,
           flag.h * curve.dforce_dP + curve.force * flag.dh_dmargin * dmargin_dP,
@@ -36,7 +40,7 @@ MuscleForce muscle_force(const PlantParameters& p, double pressure, double lengt
 }
 
 double slack_flag_curvature(SlackLaw law, double width, double margin) {
-  if (law == SlackLaw::kHard) return 0.0;
+  if (law != SlackLaw::kSmooth) return 0.0;
   const double h = slack_flag(law, width, margin).h;
   return h * (1.0 - h) * (1.0 - 2.0 * h) / (width * width);
 }
@@ -46,11 +50,11 @@ double muscle_curve_curvature(const PlantParameters& p, double pressure) {
   return p.alpha * p.keps * (6.0 * p.keps * pressure - 4.0);
 }
 
-MuscleForceCurvature muscle_force_curvature(const PlantParameters& p, double pressure,
-                                            double length) {
+MuscleForceCurvature muscle_force_curvature(const PlantParameters& p, int muscle,
+                                            double pressure, double length) {
   const MuscleCurve curve = muscle_curve(p, pressure);
   const double margin = string_margin(p, pressure, length);
-  const SlackFlag flag = slack_flag(p.slack, p.slack_width, margin);
+  const SlackFlag flag = string_flag(p, muscle, margin);
   const double d2h = slack_flag_curvature(p.slack, p.slack_width, margin);
   const double a = p.L0 * p.keps;  // dmargin/dP; dmargin/dlength = -1
   const double c2 = muscle_curve_curvature(p, pressure);

@@ -17,6 +17,9 @@ struct SlackFlag {
   double dh_dmargin;
 };
 SlackFlag slack_flag(SlackLaw law, double width, double margin);
+// The flag of muscle `muscle` (0 or 1) under p's law: slack_flag, or for
+// SlackLaw::kGiven p.given_flags[muscle] with no slope.
+SlackFlag string_flag(const PlantParameters& p, int muscle, double margin);
 
 // The tension-free part of eq. (2): alpha (1 - keps P)^2 P + beta P + gamma,
 // which peaks at P = 1 / (3 keps) (2/3 with Table I).
@@ -33,11 +36,11 @@ struct MuscleForce {
   double dforce_dlength;  // through the flag only
   double h;
 };
-MuscleForce muscle_force(const PlantParameters& p, double pressure, double length);
+MuscleForce muscle_force(const PlantParameters& p, int muscle, double pressure, double length);
 
 // Second derivatives, for the exact Hessians of model/step_second_derivatives.h.
-// d2h/dmargin2: 0 for the hard flag (off its kink), h (1 - h)(1 - 2h) / width^2 for the
-// logistic.
+// d2h/dmargin2: 0 for the hard and given flags (off the kink), h (1 - h)(1 - 2h) / width^2
+// for the logistic.
 double slack_flag_curvature(SlackLaw law, double width, double margin);
 // d2/dP2 of the curve: alpha keps (6 keps P - 4).
 double muscle_curve_curvature(const PlantParameters& p, double pressure);
@@ -48,7 +51,7 @@ struct MuscleForceCurvature {
   double d2force_dP_dlength;
   double d2force_dlength2;
 };
-MuscleForceCurvature muscle_force_curvature(const PlantParameters& p, double pressure,
-                                            double length);
+MuscleForceCurvature muscle_force_curvature(const PlantParameters& p, int muscle,
+                                            double pressure, double length);
 
 }  // namespace has

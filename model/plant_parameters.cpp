@@ -68,6 +68,11 @@ std::string check_plant_parameters(const PlantParameters& p) {
   if (p.slack == SlackLaw::kSmooth && !(p.slack_width > 0.0)) {
     return "parameter slack_width must be positive for the smooth slack law";
   }
+  for (double h : p.given_flags) {
+    if (p.slack == SlackLaw::kGiven && h != 0.0 && h != 1.0) {
+      return "parameter given_flags must be 0 or 1 for the given slack law";
+    }
+  }
   if (p.m < 0.0 || p.mu < 0.0) return "parameters m and mu must not be negative";
   return {};
 }

@@ -15,6 +15,8 @@ namespace has {
 enum class SlackLaw {
   kHard,    // h = 1 when the string margin >= 0, else 0 (the paper's flag)
   kSmooth,  // h = logistic(margin / slack_width): differentiable everywhere
+  kGiven,   // h_k = given_flags[k], whatever the margin: one mode of the hard law held
+            // fixed (certify/'s mode-schedule polish); never stored in the MJCF
 };
 
 struct PlantParameters {
@@ -29,6 +31,7 @@ struct PlantParameters {
   double L0 = 0.5;      // muscle rest length; the string is taut while L0 eps >= +-r theta
   SlackLaw slack = SlackLaw::kHard;
   double slack_width = 0.01;  // logistic width of the smooth flag, in string length units
+  double given_flags[2] = {1.0, 1.0};  // kGiven: h of muscle 1 and muscle 2, each 0 or 1
 
   // DC motor, eqs. (4) and (5).
   double Lm = 0.01;     // Lm di/dt = -Rm i + vc + vm

@@ -16,8 +16,8 @@ struct TorqueTerms {
 
 TorqueTerms torque_terms(const PlantParameters& p, const State& x) {
   // Muscle 1 wraps the side whose string lengthens with +theta, muscle 2 the other.
-  const MuscleForce f1 = muscle_force(p, x[kP1], p.r * x[kTheta]);
-  const MuscleForce f2 = muscle_force(p, x[kP2], -p.r * x[kTheta]);
+  const MuscleForce f1 = muscle_force(p, 0, x[kP1], p.r * x[kTheta]);
+  const MuscleForce f2 = muscle_force(p, 1, x[kP2], -p.r * x[kTheta]);
   const double motor_raw = p.ki * x[kCurrent];
   const bool motor_saturated = std::abs(motor_raw) > p.tau_m_max;
   const double tau_m = motor_saturated ? std::copysign(p.tau_m_max, motor_raw) : motor_raw;

@@ -8,8 +8,8 @@ namespace has {
 
 StateMatrix joint_torque_hessian(const PlantParameters& p, const State& x) {
   // tau_a = r (F1(P1, r theta) - F2(P2, -r theta)), eq. (3).
-  const MuscleForceCurvature c1 = muscle_force_curvature(p, x[kP1], p.r * x[kTheta]);
-  const MuscleForceCurvature c2 = muscle_force_curvature(p, x[kP2], -p.r * x[kTheta]);
+  const MuscleForceCurvature c1 = muscle_force_curvature(p, 0, x[kP1], p.r * x[kTheta]);
+  const MuscleForceCurvature c2 = muscle_force_curvature(p, 1, x[kP2], -p.r * x[kTheta]);
   const double r = p.r, r2 = p.r * p.r;
   StateMatrix H = StateMatrix::Zero();
   H(kTheta, kTheta) = r2 * r * (c1.d2force_dlength2 - c2.d2force_dlength2);

@@ -35,8 +35,8 @@ TEST(MuscleForce, TautAndSlackOnBothSidesOfTheBoundary) {
   const PlantParameters p = paper_parameters();
   const double pressure = 0.4;  // eps = 0.2, L0 eps = 0.1: taut while length <= 0.1
   const double boundary = p.L0 * p.keps * pressure;
-  const MuscleForce taut = muscle_force(p, pressure, boundary - 1e-9);
-  const MuscleForce slack = muscle_force(p, pressure, boundary + 1e-9);
+  const MuscleForce taut = muscle_force(p, 0, pressure, boundary - 1e-9);
+  const MuscleForce slack = muscle_force(p, 0, pressure, boundary + 1e-9);
   EXPECT_EQ(taut.h, 1.0);
   EXPECT_EQ(slack.h, 0.0);
   EXPECT_EQ(slack.force, 0.0);

@@ -7,10 +7,13 @@
 #include <vector>
 
 #include "distinct_plant.h"
+#include "model/muscle.h"
 #include "model/reference_dynamics.h"
 
 namespace has {
 namespace {
+
+double natural_flag(const JointTorques& t, int muscle) { return muscle == 0 ? t.h1 : t.h2; }
 
 struct Case {
   SlackLaw law;
@@ -139,6 +142,42 @@ TEST(ReferenceSchemes, MujocoSchemeUsesTheNewVelocityForTheAngle) {
                                          p.m * p.g * p.s * std::sin(x[kTheta])) / (p.I + dt * p.mu);
   EXPECT_NEAR(next[kOmega], omega, 1e-15);
   EXPECT_NEAR(next[kTheta], x[kTheta] + dt * omega, 1e-15);
+}
+
+// The given law (one mode of the hard flag held, certify/mode_polish.h): where the given
+// flags are the hard flags of the state it is the hard law, Jacobians included; where
+// a flag is flipped, that string's force (and only it) is switched on or off whatever
+// its margin. A given law that read the margin, or the wrong muscle's flag, fails here.
+TEST(ReferenceEquations, GivenFlagsAreTheHardLawInThatModeAndIgnoreTheMargin) {
+  PlantParameters hard = test::distinct_parameters();
+  hard.slack = SlackLaw::kHard;
+  const Control u(0.37, 0.58, 0.21);
+  for (const State& x : test::branch_states()) {
+    const JointTorques natural = joint_torques(hard, x);
+    PlantParameters given = hard;
+    given.slack = SlackLaw::kGiven;
+    given.given_flags[0] = natural.h1;
+    given.given_flags[1] = natural.h2;
+    StateMatrix A_hard, A_given;
+    ControlMatrix B_hard, B_given;
+    const State step_hard =
+        discrete_step(hard, DiscreteScheme::kExplicitEuler, 0.01, x, u, &A_hard, &B_hard);
+    const State step_given =
+        discrete_step(given, DiscreteScheme::kExplicitEuler, 0.01, x, u, &A_given, &B_given);
+    EXPECT_EQ((step_hard - step_given).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ((A_hard - A_given).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ((B_hard - B_given).cwiseAbs().maxCoeff(), 0.0);
+    for (int muscle = 0; muscle < 2; ++muscle) {
+      PlantParameters flip = given;
+      flip.given_flags[muscle] = 1.0 - flip.given_flags[muscle];
+      const double pressure = x[muscle == 0 ? kP1 : kP2];
+      const double curve = muscle_curve(hard, pressure).force;
+      const double change = joint_torques(flip, x).tau_a - natural.tau_a;
+      // tau_a = r (F1 - F2): muscle 1 adds +r F1 when switched on, muscle 2 -r F2.
+      const double sign = (muscle == 0 ? 1.0 : -1.0) * (natural_flag(natural, muscle) > 0 ? -1.0 : 1.0);
+      EXPECT_NEAR(change, sign * hard.r * curve, 1e-12 * std::abs(hard.r * curve));
+    }
+  }
 }
 
 }  // namespace
