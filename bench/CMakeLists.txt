@@ -26,3 +26,9 @@ target_link_libraries(optimality_suite PRIVATE has_app CLI11::CLI11)
 add_executable(bench_certify bench_certify.cpp)
 target_compile_options(bench_certify PRIVATE ${HAS_WARNINGS})
 target_link_libraries(bench_certify PRIVATE has_app benchmark::benchmark_main)
+
+# The soak: an hour of simulated MPC in the studio's live simulation, memory sampled
+# every simulated minute (issue 9; docs/benchmarks.md).
+add_executable(bench_soak bench_soak.cpp)
+target_compile_options(bench_soak PRIVATE ${HAS_WARNINGS})
+target_link_libraries(bench_soak PRIVATE has_studio_core benchmark::benchmark_main)

@@ -130,6 +130,9 @@ void LiveSimulation::take_step() {
   if (perturb_ && perturb_->active && perturb_->select > 0 && perturb_->select < model_->nbody)
     mjv_applyPerturbForce(model_.get(), d, &*perturb_);
   mj_step(model_.get(), d);
+  if (history_.size() >= kHistoryCap) {
+    history_.erase(history_.begin(), history_.begin() + static_cast<std::ptrdiff_t>(kHistoryCap / 2));
+  }
   history_.push_back(step);
   ++k_;
 }

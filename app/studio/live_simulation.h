@@ -22,6 +22,7 @@
 //    re-plan is used from the step it was made for.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -95,6 +96,11 @@ class LiveSimulation {
   double time() const { return k_ * dt_; }
   State state() const;
   const TrialSetup& setup() const { return setup_; }
+  // The most recent steps, oldest first: at most kHistoryCap. When full, the older half
+  // is dropped, so a trial of any length keeps memory bounded (an hour of MPC at
+  // dt 0.01 would otherwise keep 40 MB; bench_soak measures it) and appending stays
+  // O(1) amortised. Plots and the CSV export show what is kept.
+  static constexpr std::size_t kHistoryCap = 60000;  // 10 simulated minutes at dt 0.01
   const std::vector<ExecutedStep>& history() const { return history_; }
 
   // The plan now being applied and the trial step of its first control: the main plan

@@ -5,6 +5,7 @@
 // of advance() (remainder carried, at most max_steps) holds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "app/planning.h"
@@ -118,6 +119,31 @@ TEST(LiveSimulation, AdvanceCarriesTheRemainderAndCapsTheSteps) {
   EXPECT_EQ(sim.step_index(), 0);
   EXPECT_TRUE(sim.history().empty());
   EXPECT_EQ(sim.state(), f.plan->request.problem.x0);
+}
+
+// A trial longer than the cap keeps the newest steps, contiguous and in order, and
+// never more than kHistoryCap of them: unbounded growth, or trimming the newest end,
+// fails here.
+TEST(LiveSimulation, HistoryKeepsTheNewestStepsUpToItsCap) {
+  Fixture f(RunMode::kFeedback);
+  ASSERT_TRUE(f.plan);
+  PlannerThread mpc;
+  LiveSimulation sim(&mpc);
+  sim.start(f.setup());
+  const int steps = static_cast<int>(LiveSimulation::kHistoryCap + LiveSimulation::kHistoryCap / 3);
+  std::size_t largest = 0;
+  while (sim.step_index() < steps) {
+    sim.advance_lockstep(std::min(1000, steps - sim.step_index()));
+    largest = std::max(largest, sim.history().size());
+  }
+  EXPECT_LE(largest, LiveSimulation::kHistoryCap);
+  const std::vector<ExecutedStep>& h = sim.history();
+  ASSERT_FALSE(h.empty());
+  EXPECT_EQ(h.back().t, (steps - 1) * sim.dt());
+  EXPECT_EQ(h.size(), static_cast<std::size_t>(steps) - LiveSimulation::kHistoryCap / 2);
+  for (std::size_t k = 1; k < h.size(); ++k) {
+    ASSERT_NEAR(h[k].t - h[k - 1].t, sim.dt(), 1e-9) << "a gap at " << k;
+  }
 }
 
 TEST(LiveSimulation, PushAddsTheTorqueForItsDuration) {
