@@ -11,7 +11,8 @@ project(HybridActuatorStudio VERSION 0.1.0 LANGUAGES C CXX)
 #   scenario/ the scenario file (the task: start, target, weights, horizon, options)
 #   plot/   PNG figures of trajectories (Fig. 3, Fig. 4 style)
 #   render/ headless OSMesa pictures and ffmpeg videos of the ankle
-#   app/    the command line on top of them
+#   app/    the command line on top of them (hybrid-studio, and hybrid-studio-gui for drawing)
+#   sweep/  parameter sweeps: manifest, case files, job lines, local pool, merged table
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -70,6 +71,7 @@ add_subdirectory(scenario)
 add_subdirectory(plot)
 add_subdirectory(render)
 add_subdirectory(app)
+add_subdirectory(sweep)
 
 if(HAS_BUILD_TESTS)
   enable_testing()

@@ -1,16 +1,18 @@
 // hybrid-studio: the command line of Hybrid Actuator Studio.
 //   hybrid-studio plan SCENARIO.json --out DIR   one problem: DIR/summary.json, DIR/trajectory.csv
 //   hybrid-studio certify SCENARIO.json --out DIR   the plan checked by IPOPT (app/certify_command.h)
-//   hybrid-studio reproduce --out DIR            the paper's six runs, Table III, Fig. 3, Fig. 4
-//   hybrid-studio record SCENARIO.json --out FILE.mp4      a video of the plan run on the plant
-//   hybrid-studio screenshot SCENARIO.json --out FILE.png  a still of the scene
-//   hybrid-studio studio [SETTINGS.json] [--script FILE] [--headless]  the interactive studio
+//   hybrid-studio sweep MANIFEST.json --out DIR [--emit local|parallel|slurm]   a study (sweep/)
+//   hybrid-studio reproduce | record | screenshot | studio | merge ...
+//        the commands that draw: handed to hybrid-studio-gui beside this executable
+//        (app/gui_handoff.h), so this one links no GL and no plotting library.
 // Every failure prints one line naming the problem and exits non-zero.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <mutex>
+#include <thread>
 
 #include <unistd.h>
 #include <iostream>
@@ -19,10 +21,11 @@
 #include "app/output_files.h"
 #include "app/plan_files.h"
 #include "app/planning.h"
-#include "app/record.h"
-#include "app/reproduce.h"
-#include "app/studio/key_bindings.h"
-#include "app/studio/studio_main.h"
+#include "app/gui_handoff.h"
+#include "sweep/expand.h"
+#include "sweep/local_runner.h"
+#include "sweep/manifest.h"
+#include "sweep/sweep_folder.h"
 #include "scenario/scenario_json.h"
 
 namespace {
@@ -78,9 +81,54 @@ int plan_command(const std::string& scenario_path, const std::string& out, bool 
   return 0;
 }
 
+struct SweepOptions {
+  std::string manifest, out, emit = "local";
+  int jobs = 0;  // 0 = every core
+  int chunk = 0; // 0 = as many cases per Slurm task as keep the array within 1000 tasks
+};
+
+int sweep_command(const SweepOptions& o) {
+  namespace sw = has::sweep;
+  const sw::Manifest manifest = sw::load_manifest(o.manifest);
+  const sw::Expansion expansion = sw::expand_manifest(manifest);  // every case checked first
+  const std::vector<sw::Job> jobs = sw::make_jobs(expansion, manifest.plan);
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string dir = std::filesystem::absolute(o.out).lexically_normal().string();
+  sw::write_sweep_folder(dir, manifest, expansion, jobs, self);
+  std::printf("sweep: %zu cases in %s/cases, jobs in %s/jobs.txt\n", jobs.size(), dir.c_str(), dir.c_str());
+  if (o.emit == "parallel") {
+    std::printf("run them with GNU parallel (on more hosts: add --sshloginfile FILE):\n"
+                "  parallel --jobs %d --joblog %s/parallel.joblog < %s/jobs.txt\n"
+                "then: hybrid-studio merge %s\n",
+                o.jobs > 0 ? o.jobs : static_cast<int>(std::thread::hardware_concurrency()), dir.c_str(), dir.c_str(),
+                dir.c_str());
+    return 0;
+  }
+  if (o.emit == "slurm") {
+    const std::size_t chunk = o.chunk > 0 ? static_cast<std::size_t>(o.chunk) : std::max<std::size_t>(1, (jobs.size() + 999) / 1000);
+    const std::string script = sw::write_slurm_script(dir, jobs.size(), chunk);
+    std::printf("submit the job array (%zu tasks of %zu cases): sbatch %s\nthen: hybrid-studio merge %s\n",
+                (jobs.size() + chunk - 1) / chunk, chunk, script.c_str(), dir.c_str());
+    return 0;
+  }
+  const int workers = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const sw::RunReport r = sw::run_jobs_locally(jobs, dir, self, workers, std::cerr);
+  std::printf("sweep: %zu ran in %.1f s on %d workers (%zu ok, %zu failed), %zu were already complete\n"
+              "then: hybrid-studio merge %s\n",
+              r.succeeded + r.failed, r.seconds, workers, r.succeeded, r.failed, r.skipped, dir.c_str());
+  if (r.failed > 0) {
+    std::fprintf(stderr, "hybrid-studio: error: %zu of %zu jobs failed (each reason is in %s/logs; merge lists them)\n",
+                 r.failed, jobs.size(), dir.c_str());
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 2 && has::is_gui_command(argv[1])) return has::exec_gui(argv);
+
   CLI::App app{"Hybrid Actuator Studio: optimal torque sharing of a pneumatic-electric ankle"};
   app.require_subcommand(1);
 
@@ -105,70 +153,28 @@ int main(int argc, char** argv) {
   certify->add_flag("--single-start", certify_single_start,
                     "Certify the single-start plan (one ILQG solve from zero controls)");
 
-  std::string reproduce_out;
-  CLI::App* reproduce = app.add_subcommand("reproduce", "Reproduce the paper's experiments");
-  reproduce->add_option("--out", reproduce_out, "Output folder")->required();
+  SweepOptions sweep_options;
+  CLI::App* sweep = app.add_subcommand("sweep", "Expand a sweep manifest into plan jobs and run them (or emit them)");
+  sweep->add_option("manifest", sweep_options.manifest, "Sweep manifest JSON file")->required();
+  sweep->add_option("--out", sweep_options.out, "Sweep folder (a new or empty one, or this sweep's to resume)")
+      ->required();
+  sweep->add_option("--emit", sweep_options.emit,
+                    "local (default: run on this machine), parallel (a GNU parallel job file), "
+                    "slurm (an sbatch job-array script)")
+      ->check(CLI::IsMember({"local", "parallel", "slurm"}));
+  sweep->add_option("--jobs", sweep_options.jobs, "Jobs at once (default: every core)")->check(CLI::Range(1, 4096));
+  sweep->add_option("--chunk", sweep_options.chunk, "Cases per Slurm array task")->check(CLI::Range(1, 1000000));
 
-  std::string record_scenario, record_out;
-  CLI::App* record = app.add_subcommand("record", "Record an MP4 of a scenario run on the plant");
-  record->add_option("scenario", record_scenario, "Scenario JSON file")->required();
-  record->add_option("--out", record_out, "Output video (.mp4); the trajectory goes beside it as .csv")->required();
-
-  std::string shot_scenario, shot_out;
-  CLI::App* screenshot = app.add_subcommand("screenshot", "Render a still of a scenario");
-  screenshot->add_option("scenario", shot_scenario, "Scenario JSON file")->required();
-  screenshot->add_option("--out", shot_out, "Output image (.png)")->required();
-
-  has::studio::StudioOptions studio_options;
-  std::string studio_size;
-  CLI::App* studio = app.add_subcommand("studio", "Open the interactive studio (window, or headless with a script)");
-  studio->add_option("settings", studio_options.settings, "Settings (a scenario JSON file); default: the paper's Case 1");
-  studio->add_option("--script", studio_options.script, "Session script to run (see docs/user-guide.md)");
-  studio->add_flag("--headless", studio_options.headless, "Draw offscreen through OSMesa, no window (needs --script)");
-  studio->add_option("--size", studio_size, "Window or frame size, WIDTHxHEIGHT (default 1280x800)");
-  studio->add_option("--samples", studio_options.samples, "Multisampling of the window (default 0)")
-      ->check(CLI::Range(0, 16));
-  bool print_keys = false;
-  studio->add_flag("--print-keys", print_keys, "Print every key and mouse action as a Markdown table, and exit");
+  // Listed in --help; never parsed here (main hands them over before parsing).
+  for (const has::GuiCommand& c : has::kGuiCommands)
+    app.add_subcommand(std::string(c.name), std::string(c.help))->allow_extras();
 
   CLI11_PARSE(app, argc, argv);
-  if (*studio && print_keys) {
-    std::fputs(has::studio::bindings_markdown().c_str(), stdout);
-    return 0;
-  }
-  if (*studio) {
-    if (!studio_size.empty()) {
-      int w = 0, h = 0;
-      char tail = 0;
-      if (std::sscanf(studio_size.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 320 || h < 240 ||
-          w > 1920 || h > 1080) {
-        std::fprintf(stderr, "hybrid-studio: error: --size %s: expected WIDTHxHEIGHT within 320x240 and 1920x1080\n",
-                     studio_size.c_str());
-        return 1;
-      }
-      studio_options.width = w;
-      studio_options.height = h;
-    }
-    return has::studio::run_studio(studio_options);
-  }
   try {
     if (*plan) return plan_command(scenario_path, plan_out, single_start, budget_s);
+    if (*sweep) return sweep_command(sweep_options);
     if (*certify) {
       has::certify_scenario_file(certify_scenario, certify_out, certify_single_start, std::cout);
-      return 0;
-    }
-    if (*record) {
-      has::record_video(has::load_scenario(record_scenario), record_out, std::cerr);
-      std::printf("wrote %s\n", record_out.c_str());
-      return 0;
-    }
-    if (*screenshot) {
-      has::take_screenshot(has::load_scenario(shot_scenario), shot_out);
-      std::printf("wrote %s\n", shot_out.c_str());
-      return 0;
-    }
-    if (*reproduce) {
-      has::reproduce_paper(reproduce_out, std::cout);
       return 0;
     }
   } catch (const std::exception& e) {

@@ -82,6 +82,14 @@ void check_panel(const std::string& path, std::size_t index, const Panel& p) {
       fail(path, span + ": bounds are not finite");
     if (s.x_begin > s.x_end) fail(path, span + ": x_begin > x_end");
   }
+  for (std::size_t i = 0; i < p.cells.size(); ++i) {
+    const Cell& c = p.cells[i];
+    const std::string cell = where + ", " + name("cell", i, "");
+    if (!std::isfinite(c.x_begin) || !std::isfinite(c.x_end) || !std::isfinite(c.y_begin) || !std::isfinite(c.y_end))
+      fail(path, cell + ": bounds are not finite");
+    if (c.x_begin > c.x_end || c.y_begin > c.y_end) fail(path, cell + ": begin > end");
+    if (c.colour.empty()) fail(path, cell + ": no colour");
+  }
   check_range(path, where, "x_range", p.x_range);
   check_range(path, where, "y_range", p.y_range);
 }
@@ -124,6 +132,7 @@ Range data_extent(const Panel& p, bool want_x) {
   for (const Series& s : p.series)
     for (double v : want_x ? s.x : s.y) take(v);
   for (const Marker& m : p.markers) take(want_x ? m.x : m.y);
+  for (const Cell& c : p.cells) take(want_x ? c.x_begin : c.y_begin), take(want_x ? c.x_end : c.y_end);
   return {lo, hi};
 }
 
@@ -483,9 +492,37 @@ void draw_spans(mglGraph& gr, const Panel& p, const Range& xr, const Range& yr) 
   }
 }
 
+void draw_cells(mglGraph& gr, const Panel& p, const Range& xr, const Range& yr) {
+  for (const Cell& c : p.cells) {
+    const double x0 = std::max(c.x_begin, xr.first), x1 = std::min(c.x_end, xr.second);
+    const double y0 = std::max(c.y_begin, yr.first), y1 = std::min(c.y_end, yr.second);
+    if (!(x0 < x1) || !(y0 < y1)) continue;  // outside the visible range or empty
+    const double z = 0.5 * (kZBack + kZLines);
+    gr.Face(mglPoint(x0, y0, z), mglPoint(x1, y0, z), mglPoint(x0, y1, z), mglPoint(x1, y1, z), c.colour.c_str());
+  }
+}
+
+// A point series: a filled square of half a marker's size at each point inside.
+void draw_points(mglGraph& gr, const Figure& fig, const Series& s, std::size_t i, const Layout& l, double depth) {
+  const double half = 0.5 * kMarkerHalf * text_unit(fig);
+  const double dx = half * (l.x.second - l.x.first) / (l.frame.right - l.frame.left);
+  const double dy = half * (l.y.second - l.y.first) / (l.frame.bottom - l.frame.top);
+  const std::string colour = s.style.empty() ? kCycle[i % kCycle.size()] : s.style;
+  for (std::size_t k = 0; k < s.x.size(); ++k) {
+    const double x = s.x[k], y = s.y[k];
+    if (x < l.x.first || x > l.x.second || y < l.y.first || y > l.y.second) continue;
+    gr.Face(mglPoint(x - dx, y - dy, depth), mglPoint(x + dx, y - dy, depth), mglPoint(x - dx, y + dy, depth),
+            mglPoint(x + dx, y + dy, depth), colour.c_str());
+  }
+}
+
 void draw_series(mglGraph& gr, const Figure& fig, const Panel& p, const Layout& l) {
   const double side = shorter_side(pen_box(l.frame, l.x, l.y).box);
   for (std::size_t i = 0; i < p.series.size(); ++i) {
+    if (p.series[i].points) {
+      draw_points(gr, fig, p.series[i], i, l, kZLines + (kZFront - kZLines) * double(i) / double(p.series.size()));
+      continue;
+    }
     auto [x, y] = clip_polyline(p.series[i], l.x, l.y);
     if (x.empty()) continue;
     // Equal depths would leave the stacking order to MathGL; spreading the
@@ -557,7 +594,11 @@ void draw_legend(mglGraph& gr, const Figure& fig, const Panel& p, const Box& fra
   gr.ClearLegend();
   for (std::size_t i = 0; i < p.series.size(); ++i)
     if (!p.series[i].label.empty())
-      gr.AddLegend(literal(p.series[i].label).c_str(), pen(fig, p.series[i], i, shorter_side(box)).c_str());
+      gr.AddLegend(literal(p.series[i].label).c_str(),
+                   p.series[i].points ? (std::string(p.series[i].style.empty() ? kCycle[i % kCycle.size()]
+                                                                              : p.series[i].style.c_str()) +
+                                         " #s").c_str()
+                                      : pen(fig, p.series[i], i, shorter_side(box)).c_str());
   for (const Marker& m : p.markers)
     if (!m.label.empty()) gr.AddLegend(literal(m.label).c_str(), kMarkerSample);
   gr.Legend((corner & 1) ? 1.0 : 0.0, (corner & 2) ? 1.0 : 0.0, "#", "value 0.05");
@@ -598,6 +639,7 @@ void draw_texts(mglGraph& gr, const Figure& fig, const Panel& p, const Layout& l
 void draw_panel(mglGraph& gr, const Figure& fig, const Panel& p, const Layout& l) {
   enter_box(gr, fig, l.frame, l.x, l.y);
   draw_spans(gr, p, l.x, l.y);
+  draw_cells(gr, p, l.x, l.y);
   draw_axes(gr, l);
   const PenBox pens = pen_box(l.frame, l.x, l.y);
   enter_box(gr, fig, pens.box, pens.x, pens.y);

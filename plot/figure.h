@@ -38,6 +38,9 @@ struct Series {
   // cycle (blue, vermillion, green, purple, sky blue, orange, black), solid,
   // width 2.
   std::string style;
+  // Draw each point as a filled square (a scatter plot) instead of a polyline; one
+  // point is then enough. The style is then only a colour ("{x0072B2}", "r").
+  bool points = false;
 };
 
 // A single point, drawn as a large black 'x' above all series (e.g. the
@@ -56,6 +59,15 @@ struct Span {
   double x_end = 0.0;
 };
 
+// A filled rectangle [x_begin, x_end] x [y_begin, y_end] beneath the series, in
+// a colour the caller chose (a MathGL colour such as "{x440154}"): the cells of a
+// heat map. Cells widen the automatic ranges like series points.
+struct Cell {
+  double x_begin = 0.0, x_end = 0.0;  // finite, begin <= end
+  double y_begin = 0.0, y_end = 0.0;
+  std::string colour;                 // not empty
+};
+
 // A closed interval [first, second] of an axis; finite, first < second.
 using Range = std::pair<double, double>;
 
@@ -67,6 +79,7 @@ struct Panel {
   std::vector<Series> series;  // drawn in order, later ones on top
   std::vector<Marker> markers; // drawn above all series
   std::vector<Span> shaded;    // drawn beneath the series
+  std::vector<Cell> cells;     // drawn beneath the series, above the spans
   // Axis limits. When absent: the extent of all series points and markers,
   // widened by 5% on each side (spans do not widen it); an axis whose data
   // have zero extent gets +-max(0.5, 10% of the value), one with no data at

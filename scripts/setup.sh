@@ -17,6 +17,7 @@ packages=(
   ffmpeg xvfb xauth xdotool
   libgtest-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
+  parallel slurm-wlm slurmctld slurmd slurm-client munge
 )
 
 missing=()

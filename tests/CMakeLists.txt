@@ -28,6 +28,7 @@ add_subdirectory(render)
 add_subdirectory(sim)
 add_subdirectory(planner)
 add_subdirectory(studio)
+add_subdirectory(sweep)
 
 # scripts/setup.sh names the package of every program the tests and scripts call
 # (a fresh Debian 12 has none of them; recommended packages are not installed).

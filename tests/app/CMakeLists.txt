@@ -15,3 +15,7 @@ target_link_libraries(test_app PRIVATE has_app nlohmann_json::nlohmann_json)
 target_compile_definitions(test_app PRIVATE HAS_STUDIO_EXE="$<TARGET_FILE:hybrid-studio>"
                                             HAS_APP_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 add_dependencies(test_app hybrid-studio)
+
+# The planning executable links no GL or plotting library (issue 12, item 4).
+add_test(NAME LeanPlanning.HybridStudioLinksNoGlOrPlottingLibrary
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/check_lean_executable.sh $<TARGET_FILE:hybrid-studio>)

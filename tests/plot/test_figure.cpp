@@ -20,6 +20,7 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using has::plot::Cell;
 using has::plot::Figure;
 using has::plot::Marker;
 using has::plot::Panel;
@@ -338,6 +339,57 @@ TEST_F(PlotTest, MarkerIsDrawnAtItsPosition) {
   // y = 0.25 is below the line at y = 0.5.
   EXPECT_GT(mark.top, line.bottom);
   EXPECT_LT(mark.width(), a.width / 10);  // a mark, not a line
+}
+
+TEST_F(PlotTest, PointSeriesDrawsASmallSquareAtEachPointAndNoLine) {
+  // A reference line fixes the columns of x = 0 and x = 1 and the row of y = 0.5.
+  Figure plain = one_panel(unit_panel());
+  plain.panels[0].series = {red_line(0.5)};
+  Figure dotted = plain;
+  Series points{"", {0.2, 0.8}, {0.25, 0.75}, "b", true};
+  dotted.panels[0].series.push_back(points);
+  const Image a = render(plain, "a.png"), b = render(dotted, "b.png");
+  const Extent line = red_extent(a);
+  const double x0 = line.left, scale = line.right - line.left;
+  auto blue_near = [&](double x, double y_above_line) {
+    return extent_of(b, [&](int px, int py) {
+      const Rgb c = b.at(px, py);
+      return c.b > 150 && c.r < 100 && c.g < 100 && std::abs(px - (x0 + x * scale)) < 40 &&
+             (y_above_line > 0 ? py < line.top : py > line.bottom);
+    });
+  };
+  const Extent low = blue_near(0.2, -1), high = blue_near(0.8, +1);
+  ASSERT_GT(low.count, 0) << "the point at (0.2, 0.25) is missing";
+  ASSERT_GT(high.count, 0) << "the point at (0.8, 0.75) is missing";
+  EXPECT_NEAR(0.5 * (low.left + low.right), x0 + 0.2 * scale, 3);
+  EXPECT_NEAR(0.5 * (high.left + high.right), x0 + 0.8 * scale, 3);
+  // Squares, not a line between them: no blue half-way (x = 0.5).
+  const Extent all_blue = extent_of(b, [&](int px, int py) {
+    const Rgb c = b.at(px, py);
+    return c.b > 150 && c.r < 100 && c.g < 100 && std::abs(px - (x0 + 0.5 * scale)) < 20 && py != 0;
+  });
+  EXPECT_EQ(all_blue.count, 0);
+  EXPECT_LT(low.width(), a.width / 20);
+  EXPECT_NEAR(low.width(), low.height(), 2);
+}
+
+TEST_F(PlotTest, CellFillsItsRectangleWithItsColour) {
+  Figure plain = one_panel(unit_panel());
+  plain.panels[0].series = {red_line(0.9)};
+  Figure filled = plain;
+  filled.panels[0].cells = {Cell{0.25, 0.5, 0.1, 0.6, "{x3B528B}"}};
+  const Image a = render(plain, "a.png"), b = render(filled, "b.png");
+  const Extent line = red_extent(a);
+  const double x0 = line.left, scale = line.right - line.left;
+  const Extent cell = darker_extent(a, b);
+  ASSERT_GT(cell.count, 0) << "the cell changed nothing";
+  EXPECT_NEAR(cell.left, x0 + 0.25 * scale, 4);
+  EXPECT_NEAR(cell.right, x0 + 0.5 * scale, 4);
+  EXPECT_GT(cell.top, line.bottom);  // y 0.6 is below the line at 0.9
+  const Rgb centre = b.at((cell.left + cell.right) / 2, (cell.top + cell.bottom) / 2);
+  EXPECT_NEAR(centre.r, 0x3B, 12);  // MathGL's colour, up to its light blending
+  EXPECT_NEAR(centre.g, 0x52, 12);
+  EXPECT_NEAR(centre.b, 0x8B, 12);
 }
 
 TEST_F(PlotTest, AutomaticRangeAddsFivePercentMargins) {

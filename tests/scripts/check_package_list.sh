@@ -16,8 +16,9 @@ cd "$root" || exit 2
 # style flags in the sweep scripts, not by the English word).
 # The programs this project runs today; a new one (a cluster scheduler, a screen
 # grabber) is added here when the tree starts calling it.
-programs=(xvfb-run Xvfb ffmpeg ffprobe xdotool clang-14 clang++-14)
-search_dirs=(tests scripts .ci app render sim engine model scenario plot bench)
+programs=(xvfb-run Xvfb ffmpeg ffprobe xdotool clang-14 clang++-14
+          parallel sbatch squeue sinfo slurmctld slurmd munged mungekey munge unmunge)
+search_dirs=(tests scripts .ci app render sim engine model scenario plot bench sweep)
 failures=0
 checked=0
 

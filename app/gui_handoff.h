@@ -1,0 +1,34 @@
+// The hand-off from the lean `hybrid-studio` to `hybrid-studio-gui`: the commands that
+// draw (studio, record, screenshot, reproduce, merge) live in the second executable,
+// installed beside the first, so that plan, certify and sweep processes load no GL and
+// no plotting library. Users keep typing `hybrid-studio COMMAND`.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace has {
+
+// The commands hybrid-studio-gui carries out, with their one-line help.
+struct GuiCommand {
+  std::string_view name;
+  std::string_view help;
+};
+inline constexpr GuiCommand kGuiCommands[] = {
+    {"studio", "Open the interactive studio (window, or headless with a script)"},
+    {"record", "Record an MP4 of a scenario run on the plant"},
+    {"screenshot", "Render a still of a scenario"},
+    {"reproduce", "Reproduce the paper's experiments"},
+    {"merge", "Merge a sweep's results: one CSV table, the Pareto front and a heat map as PNG"},
+};
+
+bool is_gui_command(std::string_view name);
+
+// hybrid-studio-gui in the folder of the running executable (/proc/self/exe).
+std::string gui_executable_path();
+
+// Replaces this process by hybrid-studio-gui with the same arguments and environment.
+// Returns only on failure, with 127 after printing why (the path it looked for).
+int exec_gui(char** argv);
+
+}  // namespace has
