@@ -9,6 +9,7 @@
 add_library(has_app_planning STATIC
   certify_command.cpp
   certify_problem.cpp
+  gui_handoff.cpp
   output_files.cpp
   plan_files.cpp
   planning.cpp
@@ -21,10 +22,12 @@ add_library(has_app STATIC
   record.cpp
   reproduce.cpp
   reproduce_figures.cpp
+  studies.cpp
   sweep_figures.cpp)
 target_include_directories(has_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(has_app PUBLIC has_app_planning has_sweep has_engine has_certify has_sim has_scenario has_plot has_render PRIVATE has_files nlohmann_json::nlohmann_json)
 target_compile_options(has_app PRIVATE ${HAS_WARNINGS})
+target_compile_definitions(has_app PRIVATE HAS_ASSET_DIR="${HAS_ASSET_DIR}")
 
 # The interactive studio (app/studio/): `hybrid-studio studio`.
 add_subdirectory(studio)
@@ -33,7 +36,7 @@ add_executable(hybrid-studio-gui gui_main.cpp)
 target_link_libraries(hybrid-studio-gui PRIVATE has_app has_studio CLI11::CLI11)
 target_compile_options(hybrid-studio-gui PRIVATE ${HAS_WARNINGS})
 
-add_executable(hybrid-studio main.cpp gui_handoff.cpp)
+add_executable(hybrid-studio main.cpp)
 target_link_libraries(hybrid-studio PRIVATE has_app_planning has_sweep CLI11::CLI11)
 target_compile_options(hybrid-studio PRIVATE ${HAS_WARNINGS})
 # Building the command builds the whole of it: the drawing commands live beside it.

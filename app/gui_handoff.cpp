@@ -15,15 +15,15 @@ bool is_gui_command(std::string_view name) {
   return false;
 }
 
-std::string gui_executable_path() {
+std::string sibling_executable(const std::string& name) {
   std::error_code error;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (error) return "hybrid-studio-gui";  // no /proc: let execvp search PATH
-  return (self.parent_path() / "hybrid-studio-gui").string();
+  if (error) return name;
+  return (self.parent_path() / name).string();
 }
 
 int exec_gui(char** argv) {
-  const std::string path = gui_executable_path();
+  const std::string path = sibling_executable("hybrid-studio-gui");
   if (path.find('/') == std::string::npos)
     execvp(path.c_str(), argv);
   else

@@ -24,8 +24,9 @@ inline constexpr GuiCommand kGuiCommands[] = {
 
 bool is_gui_command(std::string_view name);
 
-// hybrid-studio-gui in the folder of the running executable (/proc/self/exe).
-std::string gui_executable_path();
+// `name` in the folder of the running executable (/proc/self/exe); without /proc,
+// `name` alone (execvp then searches PATH).
+std::string sibling_executable(const std::string& name);
 
 // Replaces this process by hybrid-studio-gui with the same arguments and environment.
 // Returns only on failure, with 127 after printing why (the path it looked for).

@@ -16,6 +16,7 @@
 #include "app/gui_handoff.h"
 #include "app/record.h"
 #include "app/reproduce.h"
+#include "app/studies.h"
 #include "app/studio/key_bindings.h"
 #include "app/studio/studio_main.h"
 #include "app/output_files.h"
@@ -72,6 +73,9 @@ int main(int argc, char** argv) {
   std::string reproduce_out;
   CLI::App* reproduce = app.add_subcommand("reproduce", std::string(help_of("reproduce")));
   reproduce->add_option("--out", reproduce_out, "Output folder")->required();
+  bool studies = false;
+  reproduce->add_flag("--studies", studies,
+                      "Run the studies of assets/sweeps/ (design, robustness) instead of the paper's runs");
 
   std::string record_scenario, record_out;
   CLI::App* record = app.add_subcommand("record", std::string(help_of("record")));
@@ -134,7 +138,8 @@ int main(int argc, char** argv) {
     }
     if (*merge) return merge_command(merge_dir, merge_colour, merge_heat);
     if (*reproduce) {
-      has::reproduce_paper(reproduce_out, std::cout);
+      if (studies) has::run_studies(reproduce_out, std::cout);
+      else has::reproduce_paper(reproduce_out, std::cout);
       return 0;
     }
   } catch (const std::exception& e) {

@@ -92,7 +92,7 @@ int sweep_command(const SweepOptions& o) {
   const sw::Manifest manifest = sw::load_manifest(o.manifest);
   const sw::Expansion expansion = sw::expand_manifest(manifest);  // every case checked first
   const std::vector<sw::Job> jobs = sw::make_jobs(expansion, manifest.plan);
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();  // the jobs run this one
   const std::string dir = std::filesystem::absolute(o.out).lexically_normal().string();
   sw::write_sweep_folder(dir, manifest, expansion, jobs, self);
   std::printf("sweep: %zu cases in %s/cases, jobs in %s/jobs.txt\n", jobs.size(), dir.c_str(), dir.c_str());

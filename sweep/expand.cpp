@@ -27,7 +27,7 @@ Json json_of(const AxisValue& v) { return v.is_text ? Json(v.text) : Json(v.numb
 // Sets axis `name` to `value` in the scenario JSON `s`; empty, or why the name is not
 // one a scenario has (the value itself is judged by the scenario parser).
 std::string set_axis(Json& s, const std::string& name, const AxisValue& value) {
-  static const std::regex element(R"(([A-Za-z_]+)\[(\d+)\])");
+  static const std::regex element(R"(([A-Za-z_][A-Za-z_0-9]*)\[(\d+)\])");
   std::smatch match;
   if (std::regex_match(name, match, element)) {
     const std::string key = match[1];

@@ -8,24 +8,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sweep/text.h"
+
 namespace has::sweep {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-std::string read_whole(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Why a job has no result: the error line of its log (hybrid-studio prints one line
 // starting with "hybrid-studio: error:"), with the exit status the runner appended.
 std::string reason_from_log(const fs::path& log) {
   if (!fs::exists(log)) return "not run (no log)";
-  std::istringstream in(read_whole(log));
+  std::istringstream in(read_whole_file(log));
   std::string line, error, status, last;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
@@ -43,7 +38,7 @@ double number(const Json& j, const char* key) {
 }
 
 void read_plan_result(const fs::path& summary_path, CaseResult* c) {
-  const Json s = Json::parse(read_whole(summary_path), nullptr, false);
+  const Json s = Json::parse(read_whole_file(summary_path), nullptr, false);
   if (s.is_discarded() || !s.is_object())
     throw ManifestError(summary_path.string() + ": not a plan summary (unreadable JSON)");
   c->cost = number(s, "cost");
@@ -55,36 +50,52 @@ void read_plan_result(const fs::path& summary_path, CaseResult* c) {
   c->terminal_error = std::abs(s["final_state"][0].get<double>() - theta_des);
 }
 
-// An executed run (record's CSV: t, theta, ...): terminal and RMS error of theta
-// against the scenario's target angle.
-void read_run_result(const fs::path& csv_path, double theta_des, CaseResult* c) {
-  std::istringstream in(read_whole(csv_path));
+// An executed run (record's CSV: t, theta, omega, P1, P2, i, vv1, vv2, vm, ...):
+// terminal and RMS error of theta against the target angle, the summed squared
+// commands (Um, Ua as plan reports them) and the run's cost under the scenario's
+// weights: sum of dt u'Wu u over the control rows plus the terminal term at its end.
+void read_run_result(const fs::path& csv_path, const Json& scenario, CaseResult* c) {
+  std::istringstream in(read_whole_file(csv_path));
   std::string line;
   std::getline(in, line);
-  double sum = 0.0, last = kNoValue;
+  const double dt = scenario["dt"].get<double>();
+  const double theta_des = scenario["x_des"][0].get<double>();
+  double squared = 0.0, running = 0.0, um = 0.0, ua = 0.0;
+  std::vector<double> last;
   std::size_t rows = 0;
   while (std::getline(in, line)) {
-    const auto comma = line.find(',');
-    if (comma == std::string::npos) continue;
-    const double theta = std::strtod(line.c_str() + comma + 1, nullptr);
-    sum += (theta - theta_des) * (theta - theta_des);
-    last = theta;
+    std::vector<double> v;
+    std::vector<bool> present;
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) {
+      present.push_back(!f.empty());
+      v.push_back(f.empty() ? 0.0 : std::strtod(f.c_str(), nullptr));
+    }
+    if (v.size() < 9) throw ManifestError(csv_path.string() + ": a row with fewer than 9 columns");
+    squared += (v[1] - theta_des) * (v[1] - theta_des);
+    if (present[6] && present[7] && present[8]) {
+      for (int k = 0; k < 3; ++k) running += dt * scenario["Wu"][k].get<double>() * v[6 + k] * v[6 + k];
+      ua += v[6] * v[6] + v[7] * v[7];
+      um += v[8] * v[8];
+    }
+    last = v;
     ++rows;
   }
   if (rows == 0) throw ManifestError(csv_path.string() + ": an executed run without rows");
-  c->terminal_error = std::abs(last - theta_des);
-  c->rms_tracking_error = std::sqrt(sum / rows);
+  double terminal = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    const double e = scenario["x_des"][k].get<double>() - last[1 + k];
+    terminal += scenario["Wx"][k].get<double>() * e * e;
+  }
+  c->cost = running + terminal;
+  c->Um = um;
+  c->Ua = ua;
+  c->terminal_error = std::abs(last[1] - theta_des);
+  c->rms_tracking_error = std::sqrt(squared / rows);
 }
 
 // Empty for no value; else the shortest text that reads back as the same double.
 std::string field(double v) { return std::isnan(v) ? std::string() : to_string(AxisValue{false, v, {}}); }
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
 
 }  // namespace
 
@@ -111,8 +122,7 @@ MergedSweep collect_results(const std::string& dir) {
     if (fs::exists(done)) {
       c.status = CaseStatus::kOk;
       if (table.run_jobs) {
-        const Json s = Json::parse(read_whole(root / "cases" / (c.name + ".json")));
-        read_run_result(done, s["x_des"][0].get<double>(), &c);
+        read_run_result(done, Json::parse(read_whole_file(root / "cases" / (c.name + ".json"))), &c);
       } else {
         read_plan_result(done, &c);
       }

@@ -21,8 +21,8 @@ struct CaseResult {
   std::vector<std::string> axis_values;  // as in cases.csv
   CaseStatus status = CaseStatus::kNotRun;
   std::string reason;             // failed or not run: why, from the job's log
-  double cost = kNoValue;
-  double Um = kNoValue, Ua = kNoValue;  // the plan's summed |motor| and |valve| effort (plan_files.h)
+  double cost = kNoValue;               // the plan's, or the executed run's under the same weights
+  double Um = kNoValue, Ua = kNoValue;  // summed squared motor and valve commands (engine/trajectory.h)
   double terminal_error = kNoValue;     // |theta_N - theta_des| [rad]
   double rms_tracking_error = kNoValue; // executed runs: RMS of theta - theta_des over the run [rad]
   double iterations = kNoValue;

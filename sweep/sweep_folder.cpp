@@ -9,6 +9,8 @@
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
 
+#include "sweep/text.h"
+
 #include "files/atomic_file.h"
 #include "model/ankle_model.h"
 
@@ -22,20 +24,6 @@ std::string quoted(const std::string& text) {  // one /bin/sh word
   std::string out = "'";
   for (char ch : text) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
   return out + "'";
-}
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char ch : text) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
-
-std::string read_whole(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 void write(const fs::path& path, const std::string& content) {
@@ -137,9 +125,9 @@ void write_sweep_folder(const std::string& dir, const Manifest& manifest, const 
   const std::string text = record.dump(2) + "\n";
   // The same sweep again resumes; another one never mixes its results with these.
   if (fs::exists(root / "sweep.json")) {
-    const Json old = Json::parse(read_whole(root / "sweep.json"), nullptr, false);
+    const Json old = Json::parse(read_whole_file(root / "sweep.json"), nullptr, false);
     if (old.is_discarded() || old.value("cases_fnv1a", "") != record["cases_fnv1a"] ||
-        read_whole(root / "cases.csv") != table || read_whole(root / "jobs.txt") != lines)
+        read_whole_file(root / "cases.csv") != table || read_whole_file(root / "jobs.txt") != lines)
       throw ManifestError(root.string() + " holds a different sweep (other cases or jobs): use another --out folder");
   } else if (fs::exists(root) && !fs::is_empty(root)) {
     throw ManifestError(root.string() + " is not empty and holds no sweep: use an empty or new --out folder");
@@ -185,14 +173,14 @@ std::string write_slurm_script(const std::string& dir, std::size_t job_count, st
 
 CaseTable read_case_table(const std::string& dir) {
   const fs::path root(dir);
-  const std::string sweep_text = read_whole(root / "sweep.json");
+  const std::string sweep_text = read_whole_file(root / "sweep.json");
   const Json sweep = Json::parse(sweep_text, nullptr, false);
   if (sweep.is_discarded() || !sweep.contains("axes"))
     throw ManifestError(dir + ": no sweep here (sweep.json missing or unreadable)");
   CaseTable t;
   t.axis_names = sweep["axes"].get<std::vector<std::string>>();
   t.run_jobs = sweep.value("jobs", "plan") == "record";
-  std::istringstream in(read_whole(root / "cases.csv"));
+  std::istringstream in(read_whole_file(root / "cases.csv"));
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {

@@ -67,6 +67,11 @@ TEST(SweepExpansion, TheGridIsTheFullProductWithTheLastAxisFastest) {
       "horizon_s": {"linear": {"from": 0.1, "to": 0.3, "count": 3}},
       "actuators": {"values": ["hybrid", "motor"]}})"));
   ASSERT_EQ(e.cases.size(), 12u);
+  // A vector whose key holds a digit (x0) is an axis too.
+  const Expansion start = expand_manifest(manifest(R"("axes": {"x0[0]": {"values": [-0.9, -0.4]}})"));
+  ASSERT_EQ(start.cases.size(), 2u);
+  EXPECT_EQ(parse_scenario(start.cases[1].scenario_json, "x0").x0[0], -0.4);
+  EXPECT_EQ(parse_scenario(start.cases[1].scenario_json, "x0").x0[1], 0.3);
   EXPECT_EQ(e.axis_names, (std::vector<std::string>{"Wu[2]", "horizon_s", "actuators"}));
   EXPECT_FALSE(e.run_jobs);
   EXPECT_EQ(e.cases.front().name, "c0000");
