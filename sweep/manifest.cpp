@@ -137,7 +137,8 @@ std::string read_text(const std::string& path, const std::string& what) {
 std::string to_string(const AxisValue& v) {
   if (v.is_text) return v.text;
   char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v.number).ptr;  // shortest exact
+  // The shortest text that reads back exactly, in %g style (0.0003, 140, 1e-05).
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v.number, std::chars_format::general).ptr;
   return std::string(buffer, end);
 }
 

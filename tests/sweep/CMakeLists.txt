@@ -1,6 +1,6 @@
 # Sweeps: the manifest and its expansion in process (test_sweep), and the sweep and
 # merge commands run through hybrid-studio as a user would, GNU parallel included.
-has_add_test(test_sweep test_manifest.cpp test_sweep_command.cpp)
+has_add_test(test_sweep test_manifest.cpp test_merge_table.cpp test_sweep_command.cpp)
 target_link_libraries(test_sweep PRIVATE has_sweep nlohmann_json::nlohmann_json)
 target_compile_definitions(test_sweep PRIVATE HAS_STUDIO_EXE="$<TARGET_FILE:hybrid-studio>")
 add_dependencies(test_sweep hybrid-studio)
