@@ -219,5 +219,24 @@ TEST(SweepCommand, TheEmittedJobFileRunsUnderGnuParallel) {
   for (const auto& [name, row] : merged_rows(dir / "merged.csv")) EXPECT_EQ(row.at("status"), "ok") << name;
 }
 
+TEST(GuiHandoff, ADrawingCommandWithoutTheGuiExecutableBesideItSaysWhereItLooked) {
+  TempFolder tmp;
+  // The lean executable alone in a folder: plan works, record names the missing file.
+  const fs::path lone = tmp.path() / "bin" / "hybrid-studio";
+  fs::create_directories(lone.parent_path());
+  fs::copy_file(HAS_STUDIO_EXE, lone);
+  const std::string out = tmp / "out.txt", err = tmp / "err.txt";
+  const int status = std::system((quoted(lone.string()) + " record x.json --out x.mp4 >" + quoted(out) + " 2>" +
+                                  quoted(err)).c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 127);
+  EXPECT_NE(read_text(err).find("record needs " + (lone.parent_path() / "hybrid-studio-gui").string()),
+            std::string::npos)
+      << read_text(err);
+  const int help = std::system((quoted(lone.string()) + " plan --help >" + quoted(out) + " 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(help), 0);
+  EXPECT_NE(read_text(out).find("--single-start"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace has::test
