@@ -33,9 +33,11 @@ std::string_view help_of(std::string_view name) {
 // `hybrid-studio merge DIR`: the table, the two figures and a summary.
 int merge_command(const std::string& dir, std::string colour_axis, std::string heat_axes) {
   const has::sweep::MergedSweep merged = has::sweep::collect_results(dir);
+  if (colour_axis.empty()) colour_axis = merged.axis_names.front();
+  if (std::find(merged.axis_names.begin(), merged.axis_names.end(), colour_axis) == merged.axis_names.end())
+    throw std::runtime_error("--color: no axis \"" + colour_axis + "\" in this sweep");
   has::write_file_atomically(dir + "/merged.csv", has::sweep::merged_csv(merged));
   std::printf("wrote %s/merged.csv\n", dir.c_str());
-  if (colour_axis.empty()) colour_axis = merged.axis_names.front();
   try {
     has::write_pareto_png(merged, colour_axis, dir + "/pareto.png");
     std::printf("wrote %s/pareto.png\n", dir.c_str());

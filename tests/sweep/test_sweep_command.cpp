@@ -117,6 +117,9 @@ TEST(SweepCommand, RunsEveryCaseRecordsAFailureWithItsReasonAndResumes) {
   EXPECT_LT(std::stod(rows["c0001"]["cost"]), std::stod(rows["c0000"]["cost"]));
   EXPECT_TRUE(is_png(again / "pareto.png"));
   EXPECT_TRUE(is_png(again / "heatmap.png"));
+  Exited bad_axis = studio("merge " + quoted(again.string()) + " --color kj", tmp);
+  EXPECT_EQ(bad_axis.exit_code, 1);
+  EXPECT_NE(bad_axis.err.find("--color: no axis \"kj\""), std::string::npos) << bad_axis.err;
 
   // Fixed by the user: the sweep resumes, running only the failed job.
   fs::remove(again / "results" / "c0002" / "notes.txt");
