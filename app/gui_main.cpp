@@ -33,9 +33,22 @@ std::string_view help_of(std::string_view name) {
 // `hybrid-studio merge DIR`: the table, the two figures and a summary.
 int merge_command(const std::string& dir, std::string colour_axis, std::string heat_axes) {
   const has::sweep::MergedSweep merged = has::sweep::collect_results(dir);
+  const auto has_axis = [&](const std::string& a) {
+    return std::find(merged.axis_names.begin(), merged.axis_names.end(), a) != merged.axis_names.end();
+  };
+  // The options first, so that a typo writes nothing.
   if (colour_axis.empty()) colour_axis = merged.axis_names.front();
-  if (std::find(merged.axis_names.begin(), merged.axis_names.end(), colour_axis) == merged.axis_names.end())
-    throw std::runtime_error("--color: no axis \"" + colour_axis + "\" in this sweep");
+  if (!has_axis(colour_axis)) throw std::runtime_error("--color: no axis \"" + colour_axis + "\" in this sweep");
+  std::string x_axis, y_axis;
+  if (!heat_axes.empty()) {
+    const auto comma = heat_axes.find(',');
+    if (comma == std::string::npos) throw std::runtime_error("--heat " + heat_axes + ": expected X_AXIS,Y_AXIS");
+    x_axis = heat_axes.substr(0, comma), y_axis = heat_axes.substr(comma + 1);
+    for (const std::string& a : {x_axis, y_axis})
+      if (!has_axis(a)) throw std::runtime_error("--heat: no axis \"" + a + "\" in this sweep");
+  } else if (merged.axis_names.size() >= 2) {
+    x_axis = merged.axis_names[0], y_axis = merged.axis_names[1];
+  }
   has::write_file_atomically(dir + "/merged.csv", has::sweep::merged_csv(merged));
   std::printf("wrote %s/merged.csv\n", dir.c_str());
   try {
@@ -43,17 +56,6 @@ int merge_command(const std::string& dir, std::string colour_axis, std::string h
     std::printf("wrote %s/pareto.png\n", dir.c_str());
   } catch (const std::runtime_error& e) {
     std::printf("no Pareto front: %s\n", e.what());
-  }
-  std::string x_axis, y_axis;
-  if (!heat_axes.empty()) {
-    const auto comma = heat_axes.find(',');
-    if (comma == std::string::npos) throw std::runtime_error("--heat " + heat_axes + ": expected X_AXIS,Y_AXIS");
-    x_axis = heat_axes.substr(0, comma), y_axis = heat_axes.substr(comma + 1);
-    for (const std::string& a : {x_axis, y_axis})
-      if (std::find(merged.axis_names.begin(), merged.axis_names.end(), a) == merged.axis_names.end())
-        throw std::runtime_error("--heat: no axis \"" + a + "\" in this sweep");
-  } else if (merged.axis_names.size() >= 2) {
-    x_axis = merged.axis_names[0], y_axis = merged.axis_names[1];
   }
   if (x_axis.empty()) {
     std::printf("no heat map: the sweep has one axis\n");

@@ -117,9 +117,15 @@ TEST(SweepCommand, RunsEveryCaseRecordsAFailureWithItsReasonAndResumes) {
   EXPECT_LT(std::stod(rows["c0001"]["cost"]), std::stod(rows["c0000"]["cost"]));
   EXPECT_TRUE(is_png(again / "pareto.png"));
   EXPECT_TRUE(is_png(again / "heatmap.png"));
+  // A typo in an option writes nothing (merged.csv keeps its time).
+  const auto merged_time = fs::last_write_time(again / "merged.csv");
   Exited bad_axis = studio("merge " + quoted(again.string()) + " --color kj", tmp);
   EXPECT_EQ(bad_axis.exit_code, 1);
   EXPECT_NE(bad_axis.err.find("--color: no axis \"kj\""), std::string::npos) << bad_axis.err;
+  Exited bad_heat = studio("merge " + quoted(again.string()) + " --heat ki,Wu", tmp);
+  EXPECT_EQ(bad_heat.exit_code, 1);
+  EXPECT_NE(bad_heat.err.find("--heat: no axis \"Wu\""), std::string::npos) << bad_heat.err;
+  EXPECT_EQ(fs::last_write_time(again / "merged.csv"), merged_time);
 
   // Fixed by the user: the sweep resumes, running only the failed job.
   fs::remove(again / "results" / "c0002" / "notes.txt");
