@@ -5,6 +5,7 @@ project(HybridActuatorStudio VERSION 0.1.0 LANGUAGES C CXX)
 # its ILQG planner, and the tools around it. One library target per folder:
 #   files/  files that appear whole or not at all (atomic writes, folder swaps)
 #   model/  the plant (MJCF actuator callbacks, analytic reference model)
+#   analysis/ torque spectra, crossover frequency, band shares, tracking error (plain series)
 #   engine/ the optimal-control engine (ILQG, cost, dynamics back-ends)
 #   certify/ an independent certificate of optimality (direct transcription, IPOPT)
 #   sim/    running plans on the MuJoCo plant (open loop, feedback, MPC), disturbances
@@ -63,6 +64,7 @@ set(HAS_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(files)
 add_subdirectory(model)
+add_subdirectory(analysis)
 add_subdirectory(engine)
 add_subdirectory(certify)
 add_subdirectory(sim)
