@@ -5,13 +5,15 @@ add_library(has_app STATIC
   certify_problem.cpp
   output_files.cpp
   plan_files.cpp
+  plan_spectra.cpp
   planning.cpp
   record.cpp
   reproduce.cpp
   reproduce_figures.cpp
+  tracking_figure.cpp
   trajectory_csv.cpp)
 target_include_directories(has_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(has_app PUBLIC has_engine has_certify has_sim has_scenario has_plot has_render PRIVATE has_files nlohmann_json::nlohmann_json)
+target_link_libraries(has_app PUBLIC has_analysis has_engine has_certify has_sim has_scenario has_plot has_render nlohmann_json::nlohmann_json PRIVATE has_files)
 target_compile_options(has_app PRIVATE ${HAS_WARNINGS})
 
 # The interactive studio (app/studio/): `hybrid-studio studio`.

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "app/output_files.h"
+#include "app/plan_spectra.h"
 #include "app/trajectory_csv.h"
 #include "files/atomic_file.h"
 #include "files/atomic_folder.h"
@@ -39,7 +40,7 @@ int winning_iterations(const PlanResult& result) {
   return result.best.iterations;
 }
 
-const std::vector<std::string> kPlanFileNames = {"summary.json", "trajectory.csv"};
+const std::vector<std::string> kPlanFileNames = {"summary.json", "trajectory.csv", "spectra.csv"};
 
 // nlohmann writes NaN and inf as null, which reads back as something else: a summary
 // that holds one is refused, naming the key, rather than written.
@@ -67,8 +68,8 @@ void ensure_plan_folder(const std::string& folder) {
   ensure_output_folder(folder);
   if (const auto foreign = files::foreign_entries(folder, kPlanFileNames); !foreign.empty())
     throw OutputError("cannot write the plan into " + folder + ": it holds \"" + foreign.front() +
-                      "\"; a plan folder holds only summary.json and trajectory.csv, which are "
-                      "replaced together, so give the plan a folder of its own");
+                      "\"; a plan folder holds only summary.json, trajectory.csv and spectra.csv, "
+                      "which are replaced together, so give the plan a folder of its own");
 }
 
 std::string plan_summary_json(const PlanOutcome& outcome) {
@@ -92,6 +93,7 @@ std::string plan_summary_json(const PlanOutcome& outcome) {
       {"best_start", outcome.result.best_start},
       {"starts", starts_json(outcome.result)},
       {"cost_history", best.cost_history},
+      {"spectra", spectra_summary(outcome_spectra(outcome))},
       {"settings", nlohmann::json::parse(scenario_to_json(outcome.scenario))}};
   check_finite_numbers(summary, "summary");
   return summary.dump(2) + "\n";
@@ -117,11 +119,20 @@ std::string plan_trajectory_csv(const PlanOutcome& outcome) {
                                 outcome.parameters);
 }
 
+PlanSpectra outcome_spectra(const PlanOutcome& outcome) {
+  return plan_spectra(outcome.result.best.plan.states, outcome.scenario.dt, outcome.parameters);
+}
+
+std::string plan_spectra_csv(const PlanOutcome& outcome) {
+  return spectra_csv(outcome_spectra(outcome).spectra);
+}
+
 void write_plan_files(const PlanOutcome& outcome, const std::string& folder) {
   ensure_plan_folder(folder);
   const std::vector<files::NamedContent> plan_files = {
       {kPlanFileNames[0], plan_summary_json(outcome)},
-      {kPlanFileNames[1], plan_trajectory_csv(outcome)}};
+      {kPlanFileNames[1], plan_trajectory_csv(outcome)},
+      {kPlanFileNames[2], plan_spectra_csv(outcome)}};
   try {
     files::replace_folder_files(folder, plan_files);
   } catch (const files::FileError& e) {

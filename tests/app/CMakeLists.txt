@@ -8,6 +8,7 @@ has_add_test(test_app
   test_output_files.cpp
   test_plan_files.cpp
   test_record_command.cpp
+  test_tracking_figure.cpp
   test_studio_command.cpp)
 target_link_libraries(test_app PRIVATE has_app nlohmann_json::nlohmann_json)
 # has_add_test's HAS_TEST_DATA_DIR is the calling folder's data/ (tests/app/data);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/output_files.h"
+#include "analysis/crossover.h"
 #include "app/plan_files.h"
 #include "app/planning.h"
 #include "model/reference_dynamics.h"
@@ -226,19 +227,59 @@ TEST(PlanSummaryJson, UmAndUaAreTheSumsOfSquaresOverTheCsvControlColumns) {
   EXPECT_DOUBLE_EQ(j["Ua"].get<double>(), Ua);
 }
 
-TEST(WritePlanFiles, WritesBothFilesIntoANewNestedFolder) {
+// spectra.csv is the Hann periodogram of trajectory.csv's own tau_a and tau_m columns
+// (all N + 1 rows, at the scenario's dt), number for number, and summary.json's
+// crossover and bands are those of the same spectra: a plan's files agree with each
+// other. Catches a spectrum of the wrong rows (the N control rows only), the wrong dt
+// or window, or a summary computed from other data.
+TEST(PlanSpectraCsv, IsThePeriodogramOfTheTrajectorysTorqueColumns) {
+  const Planned& p = planned();
+  std::vector<double> tau_a, tau_m;
+  for (const std::vector<std::string>& row : csv_rows(p.csv)) {
+    double a = 0.0, m = 0.0;
+    ASSERT_TRUE(parse_number(row[9], &a));
+    ASSERT_TRUE(parse_number(row[10], &m));
+    tau_a.push_back(a);
+    tau_m.push_back(m);
+  }
+  ASSERT_EQ(tau_a.size(), 151u) << "150 steps and the final state";
+  const analysis::TorqueSpectra expected = analysis::torque_spectra(tau_a, tau_m, 0.01);
+  const std::vector<std::vector<std::string>> rows = csv_rows(plan_spectra_csv(p.outcome));
+  EXPECT_EQ(lines_of(plan_spectra_csv(p.outcome))[0], "f,power_tau_a,power_tau_m");
+  ASSERT_EQ(rows.size(), 76u) << "bins 0 .. floor(151 / 2)";
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_TRUE(field_is(rows[k][0], expected.frequency[k])) << "bin " << k;
+    EXPECT_TRUE(field_is(rows[k][1], expected.power_a[k])) << "bin " << k;
+    EXPECT_TRUE(field_is(rows[k][2], expected.power_m[k])) << "bin " << k;
+  }
+  const nlohmann::json j = nlohmann::json::parse(p.summary)["spectra"];
+  const analysis::Crossover crossover = analysis::torque_crossover(expected);
+  EXPECT_EQ(j["window"], "hann");
+  EXPECT_EQ(j["bins"], 76);
+  if (crossover.frequency_hz) EXPECT_EQ(j["crossover_hz"].get<double>(), *crossover.frequency_hz);
+  else EXPECT_TRUE(j["crossover_hz"].is_null());
+  EXPECT_EQ(j["crossover_sign_changes"], crossover.sign_changes);
+  // Every bin is in one octave band: the bands' powers add up to the spectra's.
+  double a = 0.0, band_a = 0.0;
+  for (double power : expected.power_a) a += power;
+  for (const nlohmann::json& band : j["bands"]) band_a += band["power_tau_a"].get<double>();
+  EXPECT_NEAR(band_a, a, 1e-12 * a);
+}
+
+TEST(WritePlanFiles, WritesItsThreeFilesIntoANewNestedFolder) {
   const Planned& p = planned();
   test::TempFolder tmp;
   const std::string folder = tmp / "run/case1";
   write_plan_files(p.outcome, folder);
   EXPECT_EQ(test::read_text(folder + "/trajectory.csv"), p.csv);
   EXPECT_EQ(test::read_text(folder + "/summary.json"), p.summary);
+  EXPECT_EQ(test::read_text(folder + "/spectra.csv"), plan_spectra_csv(p.outcome));
   int entries = 0;
   for (const auto& entry : fs::directory_iterator(folder)) {
     ++entries;
     static_cast<void>(entry);
   }
-  EXPECT_EQ(entries, 2) << "only the two files, no temporaries";
+  EXPECT_EQ(entries, 3) << "only the three files, no temporaries";
 }
 
 TEST(WritePlanFiles, AFolderUnderAFileThrowsOutputErrorNamingIt) {

@@ -84,7 +84,8 @@ TEST(StudioPlan, ShortScenarioWritesSummaryAndTrajectoryAndExitsZero) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.err, "");
   EXPECT_NE(run.out.find("wrote " + out), std::string::npos) << run.out;
-  EXPECT_EQ(entries_of(out), (std::set<std::string>{"summary.json", "trajectory.csv"}));
+  EXPECT_EQ(entries_of(out),
+            (std::set<std::string>{"summary.json", "trajectory.csv", "spectra.csv"}));
 
   const std::string csv = read_text(out + "/trajectory.csv");
   const std::vector<std::string> lines = lines_of(csv);
