@@ -14,6 +14,7 @@ add_library(has_studio_core STATIC
   session.cpp
   session_script.cpp
   session_status.cpp
+  spectra_cache.cpp
   studio_layout.cpp
   ui_text.cpp)
 target_include_directories(has_studio_core PUBLIC ${PROJECT_SOURCE_DIR})

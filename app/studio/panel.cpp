@@ -117,8 +117,8 @@ PanelRequests StudioPanel::draw(StudioSession& session, PanelState& state, ImVec
   plan_section(session, state);
   run_section(session, state);  // applies its own edits
   Scenario next = session.settings();
+  cost_section(state, next);  // above Task: in view at 1280x800 (issue 10)
   task_section(session, state, next);
-  cost_section(state, next);
   plant_section(session, state, next);
   disturbance_section(session, state, next);
   // One apply per frame for every edit above: refused edits show as the error and
@@ -380,24 +380,33 @@ void StudioPanel::task_section(StudioSession& session, PanelState& state, Scenar
   note(state, "MuJoCo's Euler");
 }
 
+// One row of log sliders per weight vector, each named in its tooltip and the layout
+// ("Wx theta"), so that with Plan and Run above them the weights are in view at
+// 1280x800 without scrolling (issue 10).
+namespace {
+template <int N>
+void weight_row(PanelState& state, const char* prefix, int id,
+                Eigen::Matrix<double, N, 1>* weights, const char* const names[], double max) {
+  const float w = (ImGui::GetContentRegionAvail().x - (N - 1) * ImGui::GetStyle().ItemSpacing.x) / N;
+  for (int k = 0; k < N; ++k) {
+    ImGui::PushID(id + k);
+    if (k > 0) ImGui::SameLine();
+    ImGui::SetNextItemWidth(w);
+    weight_slider("##w", &(*weights)[k], max);
+    const std::string name = std::string(prefix) + " " + names[k];
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (log scale, 0 to %g; Ctrl+click to type)", name.c_str(), max);
+    note(state, name);
+    ImGui::PopID();
+  }
+}
+}  // namespace
+
 void StudioPanel::cost_section(PanelState& state, Scenario& next) {
   if (!header(state, "cost", "Cost weights", true)) return;
-  ImGui::TextColored(kDimColour, "terminal Wx (log scale; Ctrl+click to type)");
-  for (int k = 0; k < kStateDim; ++k) {
-    ImGui::PushID(k);
-    const std::string name = "Wx " + std::string(kStateNames[k]);
-    weight_slider(name.c_str(), &next.Wx[k], 1e4);
-    note(state, name);
-    ImGui::PopID();
-  }
-  ImGui::TextColored(kDimColour, "control Wu, order vv1 vv2 vm");
-  for (int k = 0; k < kControlDim; ++k) {
-    ImGui::PushID(10 + k);
-    const std::string name = "Wu " + std::string(kControlNames[k]);
-    weight_slider(name.c_str(), &next.Wu[k], 1e2);
-    note(state, name);
-    ImGui::PopID();
-  }
+  ImGui::TextColored(kDimColour, "terminal Wx: theta omega P1 P2 i (log)");
+  weight_row(state, "Wx", 0, &next.Wx, kStateNames, 1e4);
+  ImGui::TextColored(kDimColour, "control Wu: vv1 vv2 vm (Ctrl+click: type)");
+  weight_row(state, "Wu", 10, &next.Wu, kControlNames, 1e2);
 }
 
 void StudioPanel::plant_section(StudioSession& session, PanelState& state, Scenario& next) {

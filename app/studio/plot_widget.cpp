@@ -73,7 +73,52 @@ void draw_dashed(ImDrawList* dl, const std::vector<ImVec2>& points, ImU32 colour
   }
 }
 
+std::optional<std::pair<double, double>> log_range(const std::optional<std::pair<double, double>>& r) {
+  if (!r || !(r->first > 0.0) || !(r->second > r->first)) return std::nullopt;
+  return std::make_pair(std::log10(r->first), std::log10(r->second));
+}
+
+void draw_tick_label(ImDrawList* dl, ImVec2 at, ImU32 colour, double v, bool log_axis) {
+  char label[32];
+  if (log_axis) std::snprintf(label, sizeof label, "%g", std::pow(10.0, std::round(v)));
+  else std::snprintf(label, sizeof label, "%.3g", std::abs(v) < 1e-12 ? 0.0 : v);
+  dl->AddText(at, colour, label);
+}
+
 }  // namespace
+
+PlotAxes linear_axes(const PlotAxes& axes) {
+  PlotAxes out = axes;
+  if (axes.x_log) {
+    out.x_range = log_range(axes.x_range);
+    if (axes.cursor_x)
+      out.cursor_x = *axes.cursor_x > 0.0 ? std::optional(std::log10(*axes.cursor_x)) : std::nullopt;
+  }
+  if (axes.y_log) {
+    out.y_range = log_range(axes.y_range);
+    out.y_include = log_range(axes.y_include);
+    out.y_min_span = 0.0;
+  }
+  return out;
+}
+
+std::vector<PlotSeries> linear_series(const PlotAxes& axes, const std::vector<PlotSeries>& series) {
+  if (!axes.x_log && !axes.y_log) return series;
+  std::vector<PlotSeries> out;
+  for (const PlotSeries& s : series) {
+    PlotSeries l = s;
+    l.x.clear();
+    l.y.clear();
+    const std::size_t n = std::min(s.x.size(), s.y.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if ((axes.x_log && !(s.x[i] > 0.0)) || (axes.y_log && !(s.y[i] > 0.0))) continue;
+      l.x.push_back(axes.x_log ? std::log10(s.x[i]) : s.x[i]);
+      l.y.push_back(axes.y_log ? std::log10(s.y[i]) : s.y[i]);
+    }
+    out.push_back(std::move(l));
+  }
+  return out;
+}
 
 std::pair<double, double> fitted_y_range(const PlotAxes& axes, const std::vector<PlotSeries>& series,
                                          const std::vector<PlotMarker>& markers) {
@@ -82,8 +127,13 @@ std::pair<double, double> fitted_y_range(const PlotAxes& axes, const std::vector
   return {r.lo, r.hi};
 }
 
-void plot(const char* id, ImVec2 size, const PlotAxes& axes, const std::vector<PlotSeries>& series,
+void plot(const char* id, ImVec2 size, const PlotAxes& axes_in, const std::vector<PlotSeries>& series_in,
           const std::vector<PlotMarker>& markers) {
+  const bool logged = axes_in.x_log || axes_in.y_log;
+  const PlotAxes axes = logged ? linear_axes(axes_in) : axes_in;
+  std::vector<PlotSeries> logged_series;
+  if (logged) logged_series = linear_series(axes_in, series_in);
+  const std::vector<PlotSeries>& series = logged ? logged_series : series_in;
   ImGui::InvisibleButton(id, size);
   const ImVec2 p0 = ImGui::GetItemRectMin(), p1 = ImGui::GetItemRectMax();
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -103,22 +153,24 @@ void plot(const char* id, ImVec2 size, const PlotAxes& axes, const std::vector<P
   const auto sx = [&](double x) { return a0.x + static_cast<float>((x - rx.lo) / (rx.hi - rx.lo)) * (a1.x - a0.x); };
   const auto sy = [&](double y) { return a1.y - static_cast<float>((y - ry.lo) / (ry.hi - ry.lo)) * (a1.y - a0.y); };
 
-  char label[32];
   // As many ticks as their labels have room for: a label is up to ~5 characters wide.
   const int x_ticks = std::clamp(static_cast<int>((a1.x - a0.x) / (3.5f * font)), 2, 6);
   const int y_ticks = std::clamp(static_cast<int>((a1.y - a0.y) / (2.2f * font)), 1, 4);
-  const double ystep = tick_step(ry, y_ticks), xstep = tick_step(rx, x_ticks);
+  // A log axis ticks whole decades only.
+  const auto step_of = [](const Range& r, int count, bool log_axis) {
+    const double step = tick_step(r, count);
+    return log_axis ? std::max(1.0, std::ceil(step)) : step;
+  };
+  const double ystep = step_of(ry, y_ticks, axes.y_log), xstep = step_of(rx, x_ticks, axes.x_log);
   for (double v = std::ceil(ry.lo / ystep) * ystep; v <= ry.hi; v += ystep) {
     const float y = sy(v);
     dl->AddLine(ImVec2(a0.x, y), ImVec2(a1.x, y), grid);
-    std::snprintf(label, sizeof label, "%.3g", std::abs(v) < 1e-12 ? 0.0 : v);
-    dl->AddText(ImVec2(p0.x + 3.0f, y - font * 0.5f), text, label);
+    draw_tick_label(dl, ImVec2(p0.x + 3.0f, y - font * 0.5f), text, v, axes.y_log);
   }
   for (double v = std::ceil(rx.lo / xstep) * xstep; v <= rx.hi; v += xstep) {
     const float x = sx(v);
     dl->AddLine(ImVec2(x, a0.y), ImVec2(x, a1.y), grid);
-    std::snprintf(label, sizeof label, "%.3g", std::abs(v) < 1e-12 ? 0.0 : v);
-    dl->AddText(ImVec2(x - font * 0.6f, a1.y + 2.0f), text, label);
+    draw_tick_label(dl, ImVec2(x - font * 0.6f, a1.y + 2.0f), text, v, axes.x_log);
   }
   dl->AddRect(a0, a1, IM_COL32(140, 140, 150, 160));
   dl->PushClipRect(p0, p1, true);  // a long title is cut at the plot's edge, not drawn over the next

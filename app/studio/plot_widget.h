@@ -36,7 +36,17 @@ struct PlotAxes {
   std::optional<std::pair<double, double>> y_include;
   double y_min_span = 0.0;
   std::optional<double> cursor_x;                              // a vertical line (now)
+  // Logarithmic axes: values are drawn at their log10 (a value <= 0 is not drawn),
+  // ticks fall on whole decades and are labelled in the data's units (0.01, 1, 100).
+  // Ranges, y_include and cursor_x stay in data units; markers are drawn where given
+  // (in log10 units on a log axis).
+  bool x_log = false, y_log = false;
 };
+
+// The axes and series on a linear scale: log axes' values (and ranges) replaced by their
+// log10, points with a value <= 0 on a log axis left out. Linear axes are unchanged.
+PlotAxes linear_axes(const PlotAxes& axes);
+std::vector<PlotSeries> linear_series(const PlotAxes& axes, const std::vector<PlotSeries>& series);
 
 // The y range plot() draws for these series and axes (the data's extent with a margin,
 // widened to y_include and y_min_span; never empty).

@@ -1,6 +1,7 @@
 #include "app/studio/studio_plots.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "app/studio/plot_widget.h"
 #include "model/reference_dynamics.h"
@@ -89,6 +90,51 @@ PlotSeries series(std::string label, const std::vector<double>& x, const std::ve
 
 }  // namespace
 
+// tau_a and tau_m's power per bin on log-log axes (bin 0, the mean at 0 Hz, has no place
+// on a log axis), round-off bins floored at kNegligiblePower of the largest, and the
+// crossover frequency as a vertical line named in the title.
+void StudioPlots::draw_spectrum(const StudioSession& session, ImVec2 size) {
+  const LiveSimulation& sim = session.sim();
+  const PlantParameters& p = plant(session);
+  const std::optional<PlanSpectra>& s =
+      spectra_.get(sim.started() ? sim.setup().plan : nullptr, sim.dt(), p, plant_generation_);
+  PlotAxes axes;
+  axes.x_label = "f [Hz]";
+  axes.x_log = axes.y_log = true;
+  std::vector<PlotSeries> lines;
+  if (!s) {
+    axes.title = "power: no plan";
+    plot("##spectrum", size, axes, lines);
+    return;
+  }
+  const analysis::TorqueSpectra& sp = s->spectra;
+  double largest = 0.0;
+  for (std::size_t k = 1; k < sp.frequency.size(); ++k)
+    largest = std::max({largest, sp.power_a[k], sp.power_m[k]});
+  const double floor = largest > 0.0 ? analysis::kNegligiblePower * largest : 1e-300;
+  const auto binned = [&](const char* label, const std::vector<double>& power, ImU32 colour) {
+    PlotSeries line{label, {}, {}, colour, 1.8f};
+    for (std::size_t k = 1; k < power.size(); ++k) {
+      line.x.push_back(sp.frequency[k]);
+      line.y.push_back(std::max(power[k], floor));
+    }
+    return line;
+  };
+  lines.push_back(binned("tau_a", sp.power_a, kMuscleColour));
+  lines.push_back(binned("tau_m", sp.power_m, kMotorColour));
+  char title[96];
+  if (const auto& fc = s->crossover.frequency_hz; fc && *fc > 0.0) {
+    lines.push_back({"", {*fc, *fc}, {floor, std::max(largest, 10.0 * floor)}, IM_COL32(235, 235, 235, 220), 1.2f, true});
+    std::snprintf(title, sizeof title, "power, f_c %.3g Hz", *fc);
+  } else if (fc) {
+    std::snprintf(title, sizeof title, "power, f_c 0 (motor)");  // the motor leads at every f
+  } else {
+    std::snprintf(title, sizeof title, "power, no f_c");
+  }
+  axes.title = title;
+  plot("##spectrum", size, axes, lines);
+}
+
 const PlantParameters& StudioPlots::plant(const StudioSession& session) {
   if (plant_generation_ != session.plant_generation()) {
     plant_ = read_plant_parameters(session.plant_model());
@@ -130,8 +176,9 @@ void StudioPlots::draw(const StudioSession& session, ImVec2 pos, ImVec2 size) {
 
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
-  const float phase_w = std::min(avail.y * 1.25f, avail.x * 0.36f);
-  const float courses_w = avail.x - phase_w - spacing;
+  const float phase_w = std::min(avail.y * 1.25f, avail.x * 0.27f);
+  const float spectrum_w = std::min(avail.y * 1.25f, avail.x * 0.22f);
+  const float courses_w = avail.x - phase_w - spectrum_w - 2.0f * spacing;
   const float cell_w = (courses_w - 2.0f * spacing) / 3.0f;
   const float cell_h = (avail.y - ImGui::GetStyle().ItemSpacing.y) / 2.0f;
   const ImVec2 cell(std::max(cell_w, 40.0f), std::max(cell_h, 30.0f));
@@ -174,6 +221,8 @@ void StudioPlots::draw(const StudioSession& session, ImVec2 pos, ImVec2 size) {
          {series("", plan.t, plan.p1, faded(kMuscleColour), 1.2f), series("", plan.t, plan.p2, faded(kMuscle2Colour), 1.2f),
           series("P1", run.t, run.p1, kMuscleColour, 2.0f), series("P2", run.t, run.p2, kMuscle2Colour, 2.0f)});
   ImGui::EndGroup();
+  ImGui::SameLine();
+  draw_spectrum(session, ImVec2(spectrum_w, avail.y));
   ImGui::SameLine();
 
   // The phase plane of Fig. 3.

@@ -2,12 +2,14 @@
 // motor voltage vm, the valve voltages vv1 and vv2, the pressures, and the torque split
 // tau_a vs tau_m) and the phase plane like Fig. 3, each with the plan (thin, blue or
 // pale) beside the trial executed so far (solid), and in the phase plane the three
-// actuator sets of a comparison when one has been made.
+// actuator sets of a comparison when one has been made; and the power spectra of the
+// plan's tau_a and tau_m on log axes with the crossover frequency (app/plan_spectra.h).
 #pragma once
 
 #include <imgui.h>
 
 #include "app/studio/session.h"
+#include "app/studio/spectra_cache.h"
 
 namespace has::studio {
 
@@ -18,9 +20,11 @@ class StudioPlots {
 
  private:
   const PlantParameters& plant(const StudioSession& session);
+  void draw_spectrum(const StudioSession& session, ImVec2 size);
 
   int plant_generation_ = -1;
   PlantParameters plant_;
+  SpectraCache spectra_;  // the main plan's, once per plan
 };
 
 }  // namespace has::studio

@@ -1,7 +1,7 @@
 // The studio's parts that need no window: the one list of keys (and the user guide's
 // table of it), the layout's regions down to the smallest supported window, the plots'
 // minimum spans, the panel's sentences, the Table I help, numbered output files and the
-// one speed range.
+// one speed range; the spectrum plot's log axes and its spectra, computed once per plan.
 #include <gtest/gtest.h>
 
 #define GLFW_INCLUDE_NONE
@@ -13,7 +13,9 @@
 #include "app/studio/key_bindings.h"
 #include "app/studio/numbered_path.h"
 #include "app/studio/parameter_help.h"
+#include "app/planning.h"
 #include "app/studio/plot_widget.h"
+#include "app/studio/spectra_cache.h"
 #include "app/studio/studio_layout.h"
 #include "app/studio/ui_text.h"
 #include "studio_test_support.h"
@@ -99,6 +101,55 @@ TEST(Plots, ASignalsAxisCoversItsPhysicalRangeSoNoiseStaysFlat) {
   const auto [c, d] = fitted_y_range(angle, {swing});
   EXPECT_NEAR(c, -1.0 - 0.065, 1e-12);
   EXPECT_NEAR(d, 0.3 + 0.065, 1e-12);
+}
+
+// A log axis draws log10 of the values and of the ranges; a value <= 0 has no place on
+// it and is left out (with its partner coordinate), a linear axis is untouched.
+TEST(Plots, LogAxesDrawLog10AndLeaveOutWhatIsNotPositive) {
+  PlotAxes axes;
+  axes.x_log = axes.y_log = true;
+  axes.x_range = std::make_pair(0.5, 50.0);
+  axes.y_include = std::make_pair(1e-4, 10.0);
+  axes.cursor_x = 2.0;
+  const PlotSeries power{"tau_a", {0.0, 1.0, 10.0, 20.0}, {3.0, 0.01, 0.0, 1e-6}};
+  const std::vector<PlotSeries> drawn = linear_series(axes, {power});
+  ASSERT_EQ(drawn.size(), 1u);
+  EXPECT_EQ(drawn[0].x, (std::vector<double>{0.0, std::log10(20.0)})) << "f = 0 and P = 0 left out";
+  EXPECT_EQ(drawn[0].y, (std::vector<double>{-2.0, -6.0}));
+  const PlotAxes linear = linear_axes(axes);
+  EXPECT_EQ(linear.x_range, std::make_pair(std::log10(0.5), std::log10(50.0)));
+  EXPECT_EQ(linear.y_include, std::make_pair(-4.0, 1.0));
+  EXPECT_EQ(linear.cursor_x, std::log10(2.0));
+  PlotAxes x_only;
+  x_only.x_log = true;
+  EXPECT_EQ(linear_series(x_only, {power})[0].y, (std::vector<double>{0.01, 0.0, 1e-6}))
+      << "the linear y keeps its zero";
+}
+
+// The spectrum plot reads the current plan's spectra every frame: they are the plan's
+// (plan_spectra of its states), computed once per plan, again for a new plan or plant.
+TEST(SpectraCache, IsThePlansSpectraComputedOncePerPlanAndPlant) {
+  const Scenario s = test::short_case(2);
+  const ModelPtr model = load_scenario_model(s);
+  const PlanOutcome outcome = run_plan(s, model.get());
+  auto first = std::make_shared<PublishedPlan>();
+  first->result = outcome.result;
+  auto second = std::make_shared<PublishedPlan>(*first);
+  second->result.best.plan.states[3][kCurrent] += 0.5;  // another plan: tau_m differs at k = 3
+  SpectraCache cache;
+  const std::optional<PlanSpectra>& a = cache.get(first, s.dt, outcome.parameters, 1);
+  ASSERT_TRUE(a.has_value());
+  const PlanSpectra expected = plan_spectra(outcome.result.best.plan.states, s.dt, outcome.parameters);
+  EXPECT_EQ(a->spectra.power_m, expected.spectra.power_m);
+  EXPECT_EQ(a->crossover.frequency_hz, expected.crossover.frequency_hz);
+  for (int frame = 0; frame < 5; ++frame) cache.get(first, s.dt, outcome.parameters, 1);
+  EXPECT_EQ(cache.computations(), 1) << "once for five more frames of the same plan";
+  const std::vector<double> before = cache.get(first, s.dt, outcome.parameters, 1)->spectra.power_m;
+  EXPECT_NE(cache.get(second, s.dt, outcome.parameters, 1)->spectra.power_m, before) << "a new plan";
+  EXPECT_EQ(cache.computations(), 2);
+  cache.get(second, s.dt, outcome.parameters, 2);
+  EXPECT_EQ(cache.computations(), 3) << "a new plant";
+  EXPECT_FALSE(cache.get(nullptr, s.dt, outcome.parameters, 2).has_value()) << "no plan, no spectra";
 }
 
 TEST(PanelText, CountsAndReadoutsReadAsEnglish) {

@@ -184,6 +184,28 @@ TEST(StudioUi, AtTheSmallestSupportedSizeEveryControlFitsThePanel) {
   EXPECT_EQ(s["layout"]["@status"][3], 640.0);
 }
 
+// Issue 10: at the default 1280x800 the weights are reached without scrolling. With the
+// sections open as the studio starts (Plan, Run, Task, Cost weights), every Wx and Wu
+// slider lies inside the panel's window and above the status bar. Catches a panel whose
+// sections above the weights grow by a few lines.
+TEST(StudioUi, At1280x800TheWeightsAreInViewWithoutScrolling) {
+  TempFolder tmp;
+  const Exited run = run_script(tmp, "replan\nstatus default.json\nquit\n", "1280x800");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json layout = status_of(tmp, "default.json")["layout"];
+  const json panel = layout["panel"];
+  const double bottom = std::min(panel[3].get<double>(), layout["@status"][1].get<double>());
+  int weights = 0;
+  for (auto it = layout.begin(); it != layout.end(); ++it) {
+    if (it.key().rfind("Wx ", 0) != 0 && it.key().rfind("Wu ", 0) != 0) continue;
+    ++weights;
+    EXPECT_GE(it.value()[1].get<double>(), panel[1].get<double>()) << it.key() << " above the panel";
+    EXPECT_LE(it.value()[3].get<double>(), bottom) << it.key() << " below the fold (panel ends at "
+                                                   << bottom << ")";
+  }
+  EXPECT_EQ(weights, 8) << "five Wx and three Wu sliders";
+}
+
 TEST(StudioUi, ASessionFileKeepsTheWholeSessionAndABadOneChangesNothing) {
   TempFolder tmp;
   write_text(tmp / "v2.json", R"({"studio_session": 2, "scenario": {}})");
