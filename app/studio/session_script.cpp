@@ -32,7 +32,8 @@ const std::map<std::string, Arity>& commands() {
       {"screenshot", {1, 1}}, {"record", {1, 1}}, {"save", {1, 1}},   {"load", {1, 1}},
       {"model", {1, 1}},   {"status", {1, 1}},   {"quit", {0, 0}},    {"click", {1, 100}},
       {"key", {1, 1}},     {"type", {1, 1000}},  {"await", {1, 1}},   {"throttle", {1, 1}},
-      {"save_session", {1, 1}}, {"load_session", {1, 1}}, {"export", {1, 1}}};
+      {"save_session", {1, 1}}, {"load_session", {1, 1}}, {"export", {1, 1}},
+      {"drag", {2, 100}}};
   return table;
 }
 
@@ -273,6 +274,14 @@ void ScriptRunner::begin(const ScriptCommand& c, StudioSession& s, ScriptHost& h
       if (!at) fail(c, "no control \"" + rest_of(c, 1) + "\" on screen (`status` lists the layout)");
       host.click(at->first, at->second);
     }
+  } else if (cmd == "drag") {
+    const double seconds = num(1);
+    if (!(seconds > 0 && seconds <= 600)) fail(c, "the time must be in (0, 600] s");
+    host.begin_play();
+    if (!host.drag(rest_of(c, 2), seconds))
+      fail(c, "no control \"" + rest_of(c, 2) + "\" on screen (`status` lists the layout)");
+    play_until_ = std::chrono::steady_clock::now() +
+                  std::chrono::microseconds(static_cast<long>(std::lround(seconds * 1e6)));
   } else if (cmd == "key") {
     if (!host.key(arg(1))) fail(c, "unknown key \"" + arg(1) + "\"");
   } else if (cmd == "type") {
@@ -338,8 +347,9 @@ bool ScriptRunner::finished(const ScriptCommand& c, StudioSession& s, ScriptHost
     }
     return steps_left_ <= 0;
   }
-  if (cmd == "play") {
-    if (std::chrono::steady_clock::now() < *play_until_) return false;
+  if (cmd == "play" || cmd == "drag") {
+    // A drag ends with its release frame.
+    if (std::chrono::steady_clock::now() < *play_until_ || (cmd == "drag" && host.busy())) return false;
     play_until_.reset();
     return true;
   }

@@ -28,6 +28,10 @@
 //   click X Y | click NAME...   a left click at (X, Y) logical pixels, or on the control
 //                               the panel drew under NAME (`status` lists them: "Record");
 //                               `click ctrl+NAME` holds Ctrl (a slider then takes typing)
+//   drag SECONDS NAME...        hold the left button on the control NAME and sweep the
+//                               mouse across it and back (2 s a sweep) for SECONDS of
+//                               wall time, frames drawn and counted as in `play` (a
+//                               slider dragged by hand: the frame rate while dragging)
 //   key CHORD                   a key as typed: backspace, enter, escape, tab, ctrl+a, f1
 //   type TEXT...                text typed into the focused field, one key at a time
 //   compare on|off              keep the overlay of the three sets planned (as the panel)
@@ -99,6 +103,8 @@ class ScriptHost {
   // text typed key by key.
   virtual void click(double, double) {}
   virtual std::optional<std::pair<double, double>> locate(const std::string&) { return std::nullopt; }
+  // A drag of the control NAME for `seconds` (false: no control of that name on screen).
+  virtual bool drag(const std::string&, double) { return false; }
   virtual bool key(const std::string&) { return false; }
   virtual void type(const std::string&) {}
   virtual void throttle(double) {}
@@ -118,7 +124,7 @@ class ScriptRunner {
   // time, or the host) or the script ends (or quits). Throws ScriptError.
   State tick(StudioSession& session, ScriptHost& host);
   // A `play` is running: the driver advances the session in real time and draws frames.
-  bool realtime() const { return play_until_.has_value(); }  // `play` and `await`
+  bool realtime() const { return play_until_.has_value(); }  // `play`, `drag`, `await`
   // Lockstep: the session is waiting for a planner (a driver without frames may block).
   bool waiting_for_planner() const { return waiting_for_planner_; }
   std::size_t position() const { return next_; }

@@ -1,11 +1,13 @@
 #include "app/studio/studio_host.h"
 
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
 
 #include <cctype>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -136,6 +138,22 @@ void StudioHost::feed_input() {
     }
     if (++c.frame > 3) click_.reset();
   }
+  if (drag_) {
+    Drag& d = *drag_;
+    const auto now = std::chrono::steady_clock::now();
+    const double t = std::chrono::duration<double>(now - d.begin).count();
+    const double phase = std::fmod(t, 2.0) / 2.0;  // 0 .. 1: there and back
+    const double along = 0.5 + 0.5 * std::sin(2.0 * std::numbers::pi * phase);
+    if (d.released) {
+      io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+      io.MouseDown[0] = false;
+      drag_.reset();
+    } else {
+      io.MousePos = ImVec2(static_cast<float>(d.x0 + (d.x1 - d.x0) * along), static_cast<float>(d.y));
+      io.MouseDown[0] = now < d.until;
+      d.released = !io.MouseDown[0];
+    }
+  }
   // The studio's keys only when ImGui does not want them (a text field is being typed in).
   const bool imgui_keys = io.WantCaptureKeyboard || ImGui::IsAnyItemActive();
   for (const KeyEvent& press : input_.feed(io)) {
@@ -207,6 +225,16 @@ std::optional<std::pair<double, double>> StudioHost::locate(const std::string& t
       y > panel->second.y1)
     return std::nullopt;
   return std::make_pair(x, y);
+}
+
+bool StudioHost::drag(const std::string& name, double seconds) {
+  if (name.rfind("ctrl+", 0) == 0 || !locate(name)) return false;
+  const LayoutRect& r = ui_.state().layout.at(name);
+  const auto now = std::chrono::steady_clock::now();
+  // Starts (and so presses) at the centre; stays 4 px inside the control's ends.
+  drag_ = Drag{r.x0 + 4.0, r.x1 - 4.0, 0.5 * (r.y0 + r.y1), now,
+               now + std::chrono::microseconds(static_cast<long>(std::lround(seconds * 1e6)))};
+  return true;
 }
 
 bool StudioHost::key(const std::string& chord) {

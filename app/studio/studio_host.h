@@ -63,7 +63,8 @@ class StudioHost final : public ScriptHost {
   void record_start(const std::string& path) override;
   void record_stop() override;
   bool busy() const override {
-    return shot_.has_value() || record_.has_value() || click_.has_value() || !input_.empty();
+    return shot_.has_value() || record_.has_value() || click_.has_value() || drag_.has_value() ||
+           !input_.empty();
   }
   int lockstep_chunk() const override;
   void lockstep_advanced() override;
@@ -77,6 +78,7 @@ class StudioHost final : public ScriptHost {
   void load_session(const std::string& path) override;
   // "ctrl+NAME" locates NAME and holds Ctrl for the click.
   std::optional<std::pair<double, double>> locate(const std::string& name) override;
+  bool drag(const std::string& name, double seconds) override;
   bool key(const std::string& chord) override;
   void type(const std::string& text) override;
   nlohmann::json layout() override;
@@ -95,6 +97,14 @@ class StudioHost final : public ScriptHost {
     int frame = 0;      // 0 hover, 1 press, 2 release, 3 away
   };
 
+  // A scripted drag: pressed at the control's centre, swept across its width and back
+  // every 2 s until `until`, then released.
+  struct Drag {
+    double x0, x1, y;
+    std::chrono::steady_clock::time_point begin, until;
+    bool released = false;
+  };
+
   StudioSession& session_;
   StudioUi& ui_;
   bool immediate_;
@@ -102,6 +112,7 @@ class StudioHost final : public ScriptHost {
   std::function<void(KeyAction)> window_action_;
   InputQueue input_;
   std::optional<Click> click_;
+  std::optional<Drag> drag_;
   double throttle_ms_ = 0.0;
   bool next_click_ctrl_ = false;  // set by locate("ctrl+NAME") for the click that follows
   int fb_width_ = 0, fb_height_ = 0;

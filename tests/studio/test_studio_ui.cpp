@@ -206,6 +206,28 @@ TEST(StudioUi, At1280x800TheWeightsAreInViewWithoutScrolling) {
   EXPECT_EQ(weights, 8) << "five Wx and three Wu sliders";
 }
 
+// The fps session's drag phase (`drag SECONDS NAME`) drags the slider through the same
+// path as the mouse: the weight leaves its value, auto re-plan posts requests for the
+// new values, and the frames drawn meanwhile are counted. Catches a drag that never
+// presses (the value stays), or one that never releases (the next click is swallowed).
+TEST(StudioUi, AScriptedDragMovesTheSliderAndReplans) {
+  TempFolder tmp;
+  const Exited run = run_script(
+      tmp, "replan\nstatus before.json\ndrag 1.5 Wx theta\nstatus dragged.json\nwait\n"
+           "show plan off\nshow run off\nclick Wu vm\nstatus after.json\nquit\n");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json before = status_of(tmp, "before.json"), dragged = status_of(tmp, "dragged.json");
+  EXPECT_EQ(before["settings"]["Wx"][0], 100.0);
+  EXPECT_NE(dragged["settings"]["Wx"][0], 100.0) << "the drag moved the slider";
+  EXPECT_EQ(dragged["settings"]["Wx"][1], before["settings"]["Wx"][1]) << "and only that one";
+  const json after = status_of(tmp, "after.json");
+  EXPECT_GT(after["plan"]["request_id"].get<double>(), before["plan"]["request_id"].get<double>())
+      << "the dragged values were planned";
+  EXPECT_GE(dragged["frames"]["frames"].get<int>(), 3) << "frames drawn while dragging";
+  EXPECT_EQ(after["settings"]["Wx"][0], dragged["settings"]["Wx"][0])
+      << "released: a click elsewhere does not move it";
+}
+
 TEST(StudioUi, ASessionFileKeepsTheWholeSessionAndABadOneChangesNothing) {
   TempFolder tmp;
   write_text(tmp / "v2.json", R"({"studio_session": 2, "scenario": {}})");
