@@ -12,6 +12,7 @@
 #include "app/plan_files.h"
 #include "app/planning.h"
 #include "app/reproduce_figures.h"
+#include "app/tracking_figure.h"
 
 namespace has {
 namespace {
@@ -150,6 +151,23 @@ std::string weight_order_markdown(const mjModel* m, nlohmann::json* record, std:
   return md.str();
 }
 
+// The hybrid runs' spectra figures: the planned angle against the target's (the
+// point-to-point task's constant reference), the torques, their spectra.
+void draw_spectra(const std::vector<ReproducedRun>& runs, const std::string& folder) {
+  for (const ReproducedRun& r : runs) {
+    if (r.set != ActuatorSet::kHybrid) continue;
+    const std::vector<State>& states = r.plan.result.best.plan.states;
+    TrackingSeries series{r.plan.scenario.dt, {}, {}, torque_series(states, r.plan.parameters)};
+    for (const State& x : states) {
+      series.theta.push_back(x[kTheta]);
+      series.reference.push_back(r.plan.scenario.x_des[kTheta]);
+    }
+    const std::string name = run_folder(r.which, r.set);
+    write_tracking_figure(folder + "/spectra_" + name + ".png", series,
+                          outcome_spectra(r.plan), name + ": the plan's angle, torques and their spectra");
+  }
+}
+
 }  // namespace
 
 void reproduce_paper(const std::string& folder, std::ostream& log) {
@@ -170,6 +188,8 @@ void reproduce_paper(const std::string& folder, std::ostream& log) {
   log << "drawing Fig. 3 and Fig. 4\n";
   draw_phase_planes(runs, folder + "/fig3_phase_planes.png");
   draw_time_courses(runs, folder + "/fig4_time_courses.png");
+  log << "drawing the hybrid runs' torque spectra\n";
+  draw_spectra(runs, folder);
   write_file_atomically(folder + "/reproduce.json", record.dump(2) + "\n");
   log << "wrote " << folder << "\n";
 }

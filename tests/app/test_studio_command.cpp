@@ -442,6 +442,12 @@ TEST(StudioReproduce, WritesTheSixRunsTableThreeFiguresAndWeightOrders) {
   // Fig. 3 and Fig. 4.
   EXPECT_EQ(png_size(out + "/fig3_phase_planes.png"), std::make_pair(1400L, 620L));
   EXPECT_EQ(png_size(out + "/fig4_time_courses.png"), std::make_pair(1400L, 1500L));
+  // The hybrid runs' tracking figures: angle, torques and their spectra (docs/spectra.md).
+  for (const char* which : {"1", "2"}) {
+    EXPECT_EQ(png_size(out + "/spectra_case" + which + "_hybrid.png"), std::make_pair(1200L, 1300L));
+    EXPECT_EQ(lines_of(read_text(out + "/case" + which + "_hybrid/spectra.csv")).size(), 77u)
+        << "the header and 76 bins of 151 samples";
+  }
 
   // Three candidate orders of the printed Wu, each one row after the paper's.
   const auto rows = table_rows(read_text(out + "/weight_orders.md"));
