@@ -1,5 +1,7 @@
 #include "app/plan_spectra.h"
 
+#include <algorithm>
+
 #include "app/output_files.h"
 #include "model/reference_dynamics.h"
 
@@ -25,6 +27,13 @@ PlanSpectra plan_spectra(const std::vector<State>& states, double dt,
   out.crossover = analysis::torque_crossover(out.spectra);
   out.bands = analysis::band_powers(out.spectra, analysis::octave_band_edges(out.spectra));
   return out;
+}
+
+double log_plot_floor(const analysis::TorqueSpectra& spectra) {
+  double largest = 0.0;
+  for (std::size_t k = 1; k < spectra.frequency.size(); ++k)
+    largest = std::max({largest, spectra.power_a[k], spectra.power_m[k]});
+  return largest > 0.0 ? analysis::kNegligiblePower * largest : 1e-300;
 }
 
 std::string spectra_csv(const analysis::TorqueSpectra& spectra) {

@@ -34,6 +34,10 @@ TorqueSeries torque_series(const std::vector<State>& states, const PlantParamete
 PlanSpectra plan_spectra(const std::vector<State>& states, double dt,
                          const PlantParameters& parameters);
 
+// Where a log-axis plot of the spectra draws bins of round-off: kNegligiblePower of the
+// largest power above 0 Hz (a log axis has no zero), or 1e-300 when there is none.
+double log_plot_floor(const analysis::TorqueSpectra& spectra);
+
 // The header f,power_tau_a,power_tau_m, then one row per bin; numbers read back as the
 // same doubles.
 std::string spectra_csv(const analysis::TorqueSpectra& spectra);

@@ -38,10 +38,7 @@ plot::Series log_spectrum(const std::string& label, const analysis::TorqueSpectr
 
 plot::Panel spectrum_panel(const PlanSpectra& p) {
   const analysis::TorqueSpectra& s = p.spectra;
-  double largest = 0.0;
-  for (std::size_t k = 1; k < s.frequency.size(); ++k)
-    largest = std::max({largest, s.power_a[k], s.power_m[k]});
-  const double floor = largest > 0.0 ? kSpectrumFloor * largest : 1e-300;
+  const double floor = log_plot_floor(s);
   plot::Panel panel;
   panel.title = std::string("Torque power spectra (") + analysis::to_string(s.window) + " window)";
   panel.x_label = "log10 f [Hz]";
@@ -50,7 +47,7 @@ plot::Panel spectrum_panel(const PlanSpectra& p) {
   panel.series.push_back(log_spectrum("tau_m (motor)", s, s.power_m, floor, "{x009E73}-2"));
   if (p.crossover.frequency_hz && *p.crossover.frequency_hz > 0.0) {
     const double x = std::log10(*p.crossover.frequency_hz);
-    const double top = std::log10(std::max(largest, floor * 10.0));
+    const double top = std::log10(floor / analysis::kNegligiblePower);
     panel.series.push_back({"crossover", {x, x}, {std::log10(floor), top}, "k|2"});
   }
   return panel;

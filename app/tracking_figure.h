@@ -17,13 +17,10 @@ struct TrackingSeries {
   TorqueSeries torques;            // tau_a, tau_m [N m], as long as theta
 };
 
-// The spectrum panel's floor: bins below this fraction of the largest power are drawn
-// at it (a log axis has no zero), the same round-off level the crossover ignores.
-inline constexpr double kSpectrumFloor = analysis::kNegligiblePower;
-
 // Three stacked panels. The spectra are drawn as log10 of frequency and power (bin 0,
 // at 0 Hz, has no place on a log axis and is left out; its power is the mean's), the
-// axis labels say so, and the crossover is a vertical line. Throws
+// axis labels say so, bins of round-off are drawn at log_plot_floor, and the crossover
+// is a vertical line. Throws
 // analysis::AnalysisError when the series' lengths differ or one is not finite.
 plot::Figure tracking_figure(const TrackingSeries& series, const PlanSpectra& spectra,
                              const std::string& title);

@@ -91,7 +91,7 @@ PlotSeries series(std::string label, const std::vector<double>& x, const std::ve
 }  // namespace
 
 // tau_a and tau_m's power per bin on log-log axes (bin 0, the mean at 0 Hz, has no place
-// on a log axis), round-off bins floored at kNegligiblePower of the largest, and the
+// on a log axis), round-off bins drawn at log_plot_floor, and the
 // crossover frequency as a vertical line named in the title.
 void StudioPlots::draw_spectrum(const StudioSession& session, ImVec2 size) {
   const LiveSimulation& sim = session.sim();
@@ -108,10 +108,7 @@ void StudioPlots::draw_spectrum(const StudioSession& session, ImVec2 size) {
     return;
   }
   const analysis::TorqueSpectra& sp = s->spectra;
-  double largest = 0.0;
-  for (std::size_t k = 1; k < sp.frequency.size(); ++k)
-    largest = std::max({largest, sp.power_a[k], sp.power_m[k]});
-  const double floor = largest > 0.0 ? analysis::kNegligiblePower * largest : 1e-300;
+  const double floor = log_plot_floor(sp);
   const auto binned = [&](const char* label, const std::vector<double>& power, ImU32 colour) {
     PlotSeries line{label, {}, {}, colour, 1.8f};
     for (std::size_t k = 1; k < power.size(); ++k) {
@@ -124,7 +121,7 @@ void StudioPlots::draw_spectrum(const StudioSession& session, ImVec2 size) {
   lines.push_back(binned("tau_m", sp.power_m, kMotorColour));
   char title[96];
   if (const auto& fc = s->crossover.frequency_hz; fc && *fc > 0.0) {
-    lines.push_back({"", {*fc, *fc}, {floor, std::max(largest, 10.0 * floor)}, IM_COL32(235, 235, 235, 220), 1.2f, true});
+    lines.push_back({"", {*fc, *fc}, {floor, floor / analysis::kNegligiblePower}, IM_COL32(235, 235, 235, 220), 1.2f, true});
     std::snprintf(title, sizeof title, "power, f_c %.3g Hz", *fc);
   } else if (fc) {
     std::snprintf(title, sizeof title, "power, f_c 0 (motor)");  // the motor leads at every f
