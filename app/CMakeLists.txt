@@ -12,10 +12,11 @@ add_library(has_app_planning STATIC
   gui_handoff.cpp
   output_files.cpp
   plan_files.cpp
+  plan_spectra.cpp
   planning.cpp
   trajectory_csv.cpp)
 target_include_directories(has_app_planning PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(has_app_planning PUBLIC has_engine has_certify has_sim has_scenario PRIVATE has_files nlohmann_json::nlohmann_json)
+target_link_libraries(has_app_planning PUBLIC has_analysis has_engine has_certify has_sim has_scenario nlohmann_json::nlohmann_json PRIVATE has_files)
 target_compile_options(has_app_planning PRIVATE ${HAS_WARNINGS})
 
 add_library(has_app STATIC
@@ -23,9 +24,10 @@ add_library(has_app STATIC
   reproduce.cpp
   reproduce_figures.cpp
   studies.cpp
-  sweep_figures.cpp)
+  sweep_figures.cpp
+  tracking_figure.cpp)
 target_include_directories(has_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(has_app PUBLIC has_app_planning has_sweep has_engine has_certify has_sim has_scenario has_plot has_render PRIVATE has_files nlohmann_json::nlohmann_json)
+target_link_libraries(has_app PUBLIC has_app_planning has_sweep has_analysis has_engine has_certify has_sim has_scenario has_plot has_render nlohmann_json::nlohmann_json PRIVATE has_files)
 target_compile_options(has_app PRIVATE ${HAS_WARNINGS})
 target_compile_definitions(has_app PRIVATE HAS_ASSET_DIR="${HAS_ASSET_DIR}")
 

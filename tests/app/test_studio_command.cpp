@@ -84,7 +84,8 @@ TEST(StudioPlan, ShortScenarioWritesSummaryAndTrajectoryAndExitsZero) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.err, "");
   EXPECT_NE(run.out.find("wrote " + out), std::string::npos) << run.out;
-  EXPECT_EQ(entries_of(out), (std::set<std::string>{"summary.json", "trajectory.csv"}));
+  EXPECT_EQ(entries_of(out),
+            (std::set<std::string>{"summary.json", "trajectory.csv", "spectra.csv"}));
 
   const std::string csv = read_text(out + "/trajectory.csv");
   const std::vector<std::string> lines = lines_of(csv);
@@ -441,6 +442,12 @@ TEST(StudioReproduce, WritesTheSixRunsTableThreeFiguresAndWeightOrders) {
   // Fig. 3 and Fig. 4.
   EXPECT_EQ(png_size(out + "/fig3_phase_planes.png"), std::make_pair(1400L, 620L));
   EXPECT_EQ(png_size(out + "/fig4_time_courses.png"), std::make_pair(1400L, 1500L));
+  // The hybrid runs' tracking figures: angle, torques and their spectra (docs/spectra.md).
+  for (const char* which : {"1", "2"}) {
+    EXPECT_EQ(png_size(out + "/spectra_case" + which + "_hybrid.png"), std::make_pair(1200L, 1300L));
+    EXPECT_EQ(lines_of(read_text(out + "/case" + which + "_hybrid/spectra.csv")).size(), 77u)
+        << "the header and 76 bins of 151 samples";
+  }
 
   // Three candidate orders of the printed Wu, each one row after the paper's.
   const auto rows = table_rows(read_text(out + "/weight_orders.md"));

@@ -184,6 +184,52 @@ TEST(StudioUi, AtTheSmallestSupportedSizeEveryControlFitsThePanel) {
   EXPECT_EQ(s["layout"]["@status"][3], 640.0);
 }
 
+// Issue 10: at the default 1280x800 the weights are reached without scrolling. With the
+// sections open as the studio starts (Plan, Run, Task, Cost weights), every Wx and Wu
+// slider lies inside the panel's window and above the status bar. Catches a panel whose
+// sections above the weights grow by a few lines.
+TEST(StudioUi, At1280x800TheWeightsAreInViewWithoutScrolling) {
+  TempFolder tmp;
+  const Exited run = run_script(tmp, "replan\nstatus default.json\nquit\n", "1280x800");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json layout = status_of(tmp, "default.json")["layout"];
+  const json panel = layout["panel"];
+  const double bottom = std::min(panel[3].get<double>(), layout["@status"][1].get<double>());
+  int weights = 0;
+  for (auto it = layout.begin(); it != layout.end(); ++it) {
+    if (it.key().rfind("Wx ", 0) != 0 && it.key().rfind("Wu ", 0) != 0) continue;
+    ++weights;
+    EXPECT_GE(it.value()[1].get<double>(), panel[1].get<double>()) << it.key() << " above the panel";
+    EXPECT_LE(it.value()[3].get<double>(), bottom) << it.key() << " below the fold (panel ends at "
+                                                   << bottom << ")";
+  }
+  EXPECT_EQ(weights, 8) << "five Wx and three Wu sliders";
+}
+
+// The fps session's drag phase (`drag SECONDS NAME`) drags the slider through the same
+// path as the mouse: the weight leaves its value, auto re-plan posts requests for the
+// new values, and the frames drawn meanwhile are counted. Catches a drag that never
+// presses (the value stays), or one that never releases (the next click is swallowed).
+TEST(StudioUi, AScriptedDragMovesTheSliderAndReplans) {
+  TempFolder tmp;
+  const Exited run = run_script(
+      tmp, "replan\nstatus before.json\ndrag 1.5 Wx theta\nstatus dragged.json\nwait\n"
+           "show plan off\nshow run off\nclick Wu vm\nstatus after.json\nquit\n");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json before = status_of(tmp, "before.json"), dragged = status_of(tmp, "dragged.json");
+  EXPECT_EQ(before["settings"]["Wx"][0], 100.0);
+  EXPECT_NE(dragged["settings"]["Wx"][0], 100.0) << "the drag moved the slider";
+  EXPECT_EQ(dragged["settings"]["Wx"][1], before["settings"]["Wx"][1]) << "and only that one";
+  const json after = status_of(tmp, "after.json");
+  EXPECT_GT(after["plan"]["request_id"].get<double>(), before["plan"]["request_id"].get<double>())
+      << "the dragged values were planned";
+  // At least the press and the release are frames of their own (a frame can take half a
+  // second under ASan on a loaded machine, so no more is asked of 1.5 s).
+  EXPECT_GE(dragged["frames"]["frames"].get<int>(), 2) << "frames drawn while dragging";
+  EXPECT_EQ(after["settings"]["Wx"][0], dragged["settings"]["Wx"][0])
+      << "released: a click elsewhere does not move it";
+}
+
 TEST(StudioUi, ASessionFileKeepsTheWholeSessionAndABadOneChangesNothing) {
   TempFolder tmp;
   write_text(tmp / "v2.json", R"({"studio_session": 2, "scenario": {}})");
