@@ -63,10 +63,16 @@ plot::Figure tracking_figure(const TrackingSeries& series, const PlanSpectra& sp
   fig.height = 1300;
   fig.rows = 3;
   fig.title = title;
-  plot::Panel angle{"Angle", "t [s]", "theta [rad]", {}, {}, {}, {}, {}, true};
+  plot::Panel angle;
+  angle.title = "Angle";
+  angle.x_label = "t [s]";
+  angle.y_label = "theta [rad]";
   angle.series.push_back(over_time("reference", series.reference, series.dt, "k|2"));
   angle.series.push_back(over_time("theta", series.theta, series.dt, "{x0072B2}-2"));
-  plot::Panel torque{"Torques", "t [s]", "torque [N m]", {}, {}, {}, {}, {}, true};
+  plot::Panel torque;
+  torque.title = "Torques";
+  torque.x_label = "t [s]";
+  torque.y_label = "torque [N m]";
   torque.series.push_back(over_time("tau_a (muscles)", series.torques.tau_a, series.dt, "{xD55E00}-2"));
   torque.series.push_back(over_time("tau_m (motor)", series.torques.tau_m, series.dt, "{x009E73}-2"));
   fig.panels = {angle, torque, spectrum_panel(spectra)};

@@ -2,8 +2,10 @@
 // simulation, the paper's Case 1 hybrid re-planned on a planner thread every 5 control
 // steps, with a seeded random push every 2 to 8 s (|torque| up to 6 N m for 0.05 s).
 // It checks that memory stays flat: the resident set is sampled every simulated minute,
-// and the counters give it after the first minute, at the end, and the growth between
-// (the history is capped, app/studio/live_simulation.h). Not a test: it takes minutes.
+// and the counters give it after the first minute, after 15 minutes (the history is
+// full, at its cap of app/studio/live_simulation.h, from minute 10), at the end, and the
+// growth over the last 45 minutes, which a leak or an uncapped history would show (the
+// uncapped history grew 6.7 MB every 10 minutes). Not a test: it takes minutes.
 //
 //   build/bench/bench_soak                      (docs/benchmarks.md has the numbers)
 #include <benchmark/benchmark.h>
@@ -43,7 +45,7 @@ void BM_SoakMpcHour(benchmark::State& state) {
     state.SkipWithError("the main plan did not arrive");
     return;
   }
-  double first_minute = 0.0, end = 0.0, peak = 0.0;
+  double first_minute = 0.0, fifteen_minutes = 0.0, end = 0.0, peak = 0.0;
   int pushes = 0;
   for (auto _ : state) {
     PlannerThread mpc;
@@ -68,6 +70,7 @@ void BM_SoakMpcHour(benchmark::State& state) {
       if (sim.step_index() % steps_per_minute == 0) {
         const double now = resident_megabytes();
         if (sim.step_index() == steps_per_minute) first_minute = now;
+        if (sim.step_index() == 15 * steps_per_minute) fifteen_minutes = now;
         peak = std::max(peak, now);
       }
     }
@@ -79,7 +82,8 @@ void BM_SoakMpcHour(benchmark::State& state) {
   state.counters["rss_after_1min_MB"] = first_minute;
   state.counters["rss_end_MB"] = end;
   state.counters["rss_peak_MB"] = peak;
-  state.counters["rss_growth_MB"] = end - first_minute;
+  state.counters["rss_after_15min_MB"] = fifteen_minutes;
+  state.counters["rss_growth_last_45min_MB"] = end - fifteen_minutes;
 }
 BENCHMARK(BM_SoakMpcHour)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
