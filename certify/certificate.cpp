@@ -187,6 +187,10 @@ void polish_cheapest_runs(const TranscriptionProblem& problem, const CertifyOpti
     run.kept.objective = polished.cost;
     run.kept.status = polished.status;
     run.kept.kkt = polished.kkt;
+    // One that found nothing cheaper ("given") is neither listed nor a candidate: its
+    // controls are its source's (or the plan's, which the gap reports), and no solve
+    // of its own gives them KKT residuals.
+    if (polished.status == "given") continue;
     result->starts.push_back(run.report);
     polished_runs.push_back(std::move(run));
   }
