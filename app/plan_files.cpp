@@ -76,7 +76,7 @@ std::string plan_summary_json(const PlanOutcome& outcome) {
   const ControlTotals totals = control_totals(best.plan.controls);
   const QuadraticCost& cost = outcome.problem.cost;
   double control_cost = 0.0;
-  for (const Control& u : best.plan.controls) control_cost += cost.running(u);
+  for (const Control& u : best.plan.controls) control_cost += cost.control_term(u);
   nlohmann::json summary = {
       {"cost", best.cost},
       {"terminal_cost", cost.terminal(best.plan.states.back())},

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/analytic_dynamics.h"
-#include "engine/mujoco_dynamics.h"
+#include "ankle/analytic_dynamics.h"
+#include "ankle/mujoco_dynamics.h"
 
 namespace has {
 namespace {

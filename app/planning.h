@@ -5,9 +5,9 @@
 #include <memory>
 #include <string>
 
-#include "engine/best_optimum.h"
-#include "engine/dynamics_model.h"
-#include "engine/problem.h"
+#include "ankle/best_optimum.h"
+#include "ankle/dynamics_model.h"
+#include "ankle/problem.h"
 #include "model/ankle_model.h"
 #include "scenario/scenario.h"
 

@@ -7,7 +7,7 @@ add_executable(bench_engine
   bench_ilqg.cpp
   bench_plan.cpp)
 target_compile_options(bench_engine PRIVATE ${HAS_WARNINGS})
-target_link_libraries(bench_engine PRIVATE has_engine benchmark::benchmark_main)
+target_link_libraries(bench_engine PRIVATE has_ankle benchmark::benchmark_main)
 
 # The live tool: one warm-started MPC re-plan, and headless frames and video.
 add_executable(bench_studio

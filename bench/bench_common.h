@@ -13,10 +13,10 @@
 #include <utility>
 #include <vector>
 
-#include "engine/analytic_dynamics.h"
-#include "engine/ilqg.h"
-#include "engine/mujoco_dynamics.h"
-#include "engine/problem.h"
+#include "ankle/analytic_dynamics.h"
+#include "ankle/ilqg.h"
+#include "ankle/mujoco_dynamics.h"
+#include "ankle/problem.h"
 #include "model/ankle_model.h"
 
 namespace has::bench {
@@ -93,8 +93,8 @@ class CountingDynamics final : public DynamicsModel {
   }
   double dt() const override { return inner_->dt(); }
   void set_slack(SlackLaw law, double width) override { inner_->set_slack(law, width); }
-  std::unique_ptr<DynamicsModel> clone() const override {
-    return std::make_unique<CountingDynamics>(inner_->clone(), counts_);
+  std::unique_ptr<DynamicsModel> clone_model() const override {
+    return std::make_unique<CountingDynamics>(inner_->clone_model(), counts_);
   }
 
  private:

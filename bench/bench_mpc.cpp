@@ -2,7 +2,7 @@
 // re-planned from the state one control step after a push, warm-started from the
 // previous plan shifted by one step, with the MPC settings of ClosedLoopSettings.
 #include "bench_common.h"
-#include "engine/best_optimum.h"
+#include "ankle/best_optimum.h"
 #include "sim/closed_loop.h"
 
 namespace has::bench {

@@ -2,7 +2,7 @@
 // smoothed slack flag, the co-contraction start, the other actuator sets' plans as warm
 // starts) on the paper's grid.
 #include "bench/bench_common.h"
-#include "engine/best_optimum.h"
+#include "ankle/best_optimum.h"
 
 namespace has::bench {
 namespace {

@@ -1,17 +1,11 @@
-# The optimal-control engine: dynamics back-ends, cost, box QP, ILQG and its
-# escape from poor local optima, and the planner thread.
+# The optimal-control engine, independent of any plant: ILQG and FDDP with a box QP,
+# the plant and cost interfaces, a diagonal quadratic (tracking) cost, trajectories and
+# policies, the planner thread and the thread pool. Templates on the state and control
+# dimensions; a plant's adapter (ankle/) instantiates them. It links no plant.
 add_library(has_engine STATIC
-  analytic_dynamics.cpp
-  best_optimum.cpp
-  box_qp.cpp
   ilqg.cpp
-  mujoco_dynamics.cpp
-  planner_thread.cpp
-  thread_pool.cpp
-  problem.cpp
-  quadratic_cost.cpp
-  trajectory.cpp)
+  thread_pool.cpp)
 target_include_directories(has_engine PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(has_engine PUBLIC has_model Threads::Threads)
+target_link_libraries(has_engine PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_options(has_engine PRIVATE ${HAS_WARNINGS})

@@ -1,19 +1,23 @@
 // A small box-constrained QP, minimise 0.5 x'Hx + g'x subject to lower <= x <= upper,
 // by projected Newton (Bertsekas 1982, as used for control-limited DDP by Tassa,
 // Mansard and Todorov 2014). MuJoCo 2.2.2 has no mju_boxQP, so it is written here,
-// fixed to the ankle's three controls.
+// for N controls (fixed at compile time).
 #pragma once
 
 #include <array>
+#include <type_traits>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Core>
 
-#include "model/plant_types.h"
+namespace has::engine {
 
-namespace has {
-
-using ControlHessian = Eigen::Matrix<double, kControlDim, kControlDim>;
-using ControlMask = std::array<bool, kControlDim>;
+template <int N>
+using BoxVector = Eigen::Matrix<double, N, 1>;
+template <int N>
+using BoxHessian = Eigen::Matrix<double, N, N>;
+template <int N>
+using BoxMask = std::array<bool, N>;
 
 enum class BoxQpStatus {
   kConverged,          // projected gradient below tolerance, or every control clamped
@@ -22,26 +26,33 @@ enum class BoxQpStatus {
   kNoDescent,          // the line search could not decrease the objective (numerically flat)
 };
 
+template <int N>
 struct BoxQpResult {
-  Control x = Control::Zero();
-  ControlMask free{};  // free[k]: x[k] is not held at a bound by the gradient
+  BoxVector<N> x = BoxVector<N>::Zero();
+  BoxMask<N> free{};  // free[k]: x[k] is not held at a bound by the gradient
   BoxQpStatus status = BoxQpStatus::kConverged;
   int iterations = 0;  // projected-Newton iterations; 0 when the Newton point is inside
   // Cholesky factor of restrict_to_free(H, free), unless status is kNotPositiveDefinite:
   // the backward pass forms the feedback gains with it instead of factorising again.
-  Eigen::LLT<ControlHessian> factor;
-  ControlMask factor_free{};  // the free set `factor` belongs to (== free when valid)
+  Eigen::LLT<BoxHessian<N>> factor;
+  BoxMask<N> factor_free{};  // the free set `factor` belongs to (== free when valid)
 };
 
 // `warm` is the starting guess (projected into the box first). When the Newton point
 // of the controls that are not pinned (lower == upper) lies inside the box it is
 // returned at once, with one factorisation; otherwise projected Newton from `warm`.
-BoxQpResult solve_box_qp(const ControlHessian& H, const Control& g, const Control& lower,
-                         const Control& upper, const Control& warm);
+template <int N>
+BoxQpResult<N> solve_box_qp(const BoxHessian<N>& H, const std::type_identity_t<BoxVector<N>>& g,
+                            const std::type_identity_t<BoxVector<N>>& lower,
+                            const std::type_identity_t<BoxVector<N>>& upper,
+                            const std::type_identity_t<BoxVector<N>>& warm);
 
 // The Hessian with the rows and columns of fixed controls replaced by the identity's:
 // solving with it gives the free block's solution and zeros on the fixed rows, which is
 // how both the QP's Newton step and DDP's clamped feedback gains are formed.
-ControlHessian restrict_to_free(const ControlHessian& H, const ControlMask& free);
+template <int N>
+BoxHessian<N> restrict_to_free(const BoxHessian<N>& H, const std::type_identity_t<BoxMask<N>>& free);
 
-}  // namespace has
+}  // namespace has::engine
+
+#include "engine/box_qp_impl.h"

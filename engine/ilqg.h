@@ -13,11 +13,11 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/dynamics_model.h"
+#include "engine/plant.h"
 #include "engine/problem.h"
 #include "engine/trajectory.h"
 
-namespace has {
+namespace has::engine {
 
 struct IlqgOptions {
   int max_iterations = 300;
@@ -57,8 +57,9 @@ struct IlqgTiming {
   double line_search_ms = 0.0;  // forward passes
 };
 
+template <int NX, int NU>
 struct IlqgResult {
-  Trajectory plan;                    // final trajectory with the gains of a backward pass at it
+  Trajectory<NX, NU> plan;                   // final trajectory with the gains of a backward pass at it
   double cost = 0.0;
   std::vector<double> cost_history;   // cost of the initial rollout, then of each accepted iteration
   int iterations = 0;                 // backward passes that led to a line search
@@ -70,9 +71,12 @@ struct IlqgResult {
 };
 
 // Solves from the given initial control sequence (horizon entries; projected into the
-// problem's effective box first). The dynamics model is used, not copied.
-IlqgResult solve_ilqg(DynamicsModel& dynamics, const OptimalControlProblem& problem,
-                      const std::vector<Control>& initial_controls, const IlqgOptions& options = {});
+// problem's box first). The plant is used, not copied. The definitions are in
+// engine/ilqg_solver.h: a plant's adapter instantiates them once for its dimensions.
+template <int NX, int NU>
+IlqgResult<NX, NU> solve_ilqg(Plant<NX, NU>& plant, const Problem<NX, NU>& problem,
+                              const std::vector<typename Dims<NX, NU>::Control>& initial_controls,
+                              const IlqgOptions& options = {});
 
 // Feasibility-driven DDP (Mastalli et al. 2020, Crocoddyl's FDDP) with the same box
 // and regularisation: starts from a state-trajectory guess (N + 1 states; the first is
@@ -82,12 +86,16 @@ IlqgResult solve_ilqg(DynamicsModel& dynamics, const OptimalControlProblem& prob
 // first full step; from then on it is solve_ilqg. The result is always a rollout of its
 // controls (a solve that stops with gaps left is rolled out before it returns), and its
 // cost_history starts with the costs of infeasible iterates, measured on their states.
-IlqgResult solve_fddp(DynamicsModel& dynamics, const OptimalControlProblem& problem,
-                      const std::vector<State>& initial_states,
-                      const std::vector<Control>& initial_controls, const IlqgOptions& options = {});
+template <int NX, int NU>
+IlqgResult<NX, NU> solve_fddp(Plant<NX, NU>& plant, const Problem<NX, NU>& problem,
+                              const std::vector<typename Dims<NX, NU>::State>& initial_states,
+                              const std::vector<typename Dims<NX, NU>::Control>& initial_controls,
+                              const IlqgOptions& options = {});
 
 // Rolls a control sequence out from x0 (no feedback); returns N + 1 states.
-std::vector<State> rollout(DynamicsModel& dynamics, const State& x0,
-                           const std::vector<Control>& controls);
+template <int NX, int NU>
+std::vector<typename Dims<NX, NU>::State> rollout(Plant<NX, NU>& plant,
+                                                  const typename Dims<NX, NU>::State& x0,
+                                                  const std::vector<typename Dims<NX, NU>::Control>& controls);
 
-}  // namespace has
+}  // namespace has::engine

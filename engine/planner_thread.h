@@ -15,10 +15,14 @@
 //  - The solves run on a ThreadPool shared with other planners (ThreadPool::shared()
 //    unless one is given); the thread itself only waits for them and publishes.
 //  - The destructor (or stop()) cancels the solve in progress and joins promptly.
+//  - What a request is and how it is solved belongs to the plant: a Request type (for
+//    the ankle, ankle/planner_thread.h) whose solve(hooks, cancel) runs the search. The
+//    definitions are in engine/planner_thread_impl.h, instantiated by the plant's adapter.
 #pragma once
 
 #include <atomic>
 #include <chrono>
+#include <concepts>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -28,29 +32,26 @@
 #include <thread>
 #include <vector>
 
-#include "engine/best_optimum.h"
-#include "engine/dynamics_model.h"
-#include "engine/problem.h"
+#include "engine/plan_result.h"
+#include "engine/thread_pool.h"
 
-namespace has {
+namespace has::engine {
 
-struct PlanRequest {
-  OptimalControlProblem problem;
-  // The plant to plan with; cloned by the planner thread, never written, so the same
-  // prototype may be shared by many requests. Its slack law is the requested one.
-  std::shared_ptr<const DynamicsModel> dynamics;
-  SlackLaw slack = SlackLaw::kHard;
-  double slack_width = 0.01;
-  EscapeOptions escape;                 // escape.enabled = false for a single warm solve
-  std::vector<Control> warm_start;      // used by the single solve when non-empty
-};
+// A request the planner thread can solve: a copyable value whose solve() runs the
+// search on the hooks' pool, stopping at the next iteration once `cancel` is set.
+template <class R, int NX, int NU>
+concept PlanRequestFor = std::copyable<R> &&
+    requires(const R& request, const PlanHooks<NX, NU>& hooks, const std::atomic<bool>* cancel) {
+      { request.solve(hooks, cancel) } -> std::same_as<PlanResult<NX, NU>>;
+    };
 
+template <class Request, int NX, int NU>
 struct PublishedPlan {
   std::uint64_t request_id = 0;  // the id submit() returned for the request it answers
   bool final = true;             // false: the best so far of a search still running (or
                                  // stopped early by a newer request or cancel())
-  PlanRequest request;
-  PlanResult result;
+  Request request;
+  PlanResult<NX, NU> result;
 };
 
 // What the solve in progress is doing, copied out for a reader.
@@ -64,23 +65,26 @@ struct PlannerProgress {
   std::vector<double> cost_history;   // every accepted iteration's cost, all starts, in order
 };
 
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
 class PlannerThread {
  public:
+  using Published = PublishedPlan<Request, NX, NU>;
+
   explicit PlannerThread(ThreadPool* pool = nullptr);  // null: ThreadPool::shared()
   ~PlannerThread();
   PlannerThread(const PlannerThread&) = delete;
   PlannerThread& operator=(const PlannerThread&) = delete;
 
   // Posts a request; returns its id (increasing from 1). Never blocks on a solve.
-  std::uint64_t submit(PlanRequest request);
+  std::uint64_t submit(Request request);
 
   // The newest published plan, or null before the first. Never blocks on a solve.
-  std::shared_ptr<const PublishedPlan> latest() const;
+  std::shared_ptr<const Published> latest() const;
 
   // Blocks until the final plan answering request `id`, or a plan of a newer request,
   // is published, or the timeout passes; returns that plan or null. For scripts and
   // tests, not for a render loop.
-  std::shared_ptr<const PublishedPlan> wait_for(std::uint64_t id, std::chrono::milliseconds timeout) const;
+  std::shared_ptr<const Published> wait_for(std::uint64_t id, std::chrono::milliseconds timeout) const;
 
   // Stops the solve in progress (its best plan so far stays published) and drops a
   // request still waiting. Never blocks on a solve.
@@ -95,15 +99,15 @@ class PlannerThread {
 
  private:
   void run();
-  void solve(std::uint64_t id, const PlanRequest& request);
-  void publish(std::uint64_t id, const PlanRequest& request, const PlanResult& result, bool final);
+  void solve(std::uint64_t id, const Request& request);
+  void publish(std::uint64_t id, const Request& request, const PlanResult<NX, NU>& result, bool final);
   void note_progress(const std::string& start, int iteration, double cost);
 
   ThreadPool* pool_;
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
-  std::optional<std::pair<std::uint64_t, PlanRequest>> pending_;
-  std::shared_ptr<const PublishedPlan> published_;
+  std::optional<std::pair<std::uint64_t, Request>> pending_;
+  std::shared_ptr<const Published> published_;
   std::uint64_t next_id_ = 1;
   std::uint64_t superseded_ = 0;
   bool stopping_ = false;
@@ -114,4 +118,4 @@ class PlannerThread {
   std::thread thread_;
 };
 
-}  // namespace has
+}  // namespace has::engine

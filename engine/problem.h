@@ -1,22 +1,19 @@
-// One optimal control problem: reach x_des from x0 in `horizon` steps at minimum
-// energy (paper Sec. IV-A), with the control box and an actuator mask.
+// One optimal control problem as the engine solves it: from x0, `horizon` steps of a
+// plant, minimising `cost` with every control in [lower, upper] (lower == upper pins a
+// control). The cost is referenced, not owned: it must outlive the solve.
 #pragma once
 
-#include "engine/quadratic_cost.h"
-#include "model/actuator_set.h"
-#include "model/plant_types.h"
+#include "engine/cost.h"
 
-namespace has {
+namespace has::engine {
 
-struct OptimalControlProblem {
-  State x0 = State::Zero();
-  int horizon = 150;
-  QuadraticCost cost;
-  ControlBounds bounds;
-  ActuatorSet actuators = ActuatorSet::kHybrid;
-
-  // The box the solver works in: masked controls get the box [0, 0].
-  ControlBounds effective_bounds() const;
+template <int NX, int NU>
+struct Problem {
+  typename Dims<NX, NU>::State x0 = Dims<NX, NU>::State::Zero();
+  int horizon = 0;
+  const Cost<NX, NU>* cost = nullptr;
+  typename Dims<NX, NU>::Control lower = Dims<NX, NU>::Control::Zero();
+  typename Dims<NX, NU>::Control upper = Dims<NX, NU>::Control::Zero();
 };
 
-}  // namespace has
+}  // namespace has::engine

@@ -4,13 +4,16 @@
 
 #include <vector>
 
-#include "model/plant_types.h"
+#include "engine/plant.h"
 
-namespace has {
+namespace has::engine {
 
-using FeedbackGain = Eigen::Matrix<double, kControlDim, kStateDim>;
-
+template <int NX, int NU>
 struct Trajectory {
+  using State = typename Dims<NX, NU>::State;
+  using Control = typename Dims<NX, NU>::Control;
+  using FeedbackGain = typename Dims<NX, NU>::FeedbackGain;
+
   std::vector<State> states;         // N + 1 states, states[0] = x0
   std::vector<Control> controls;     // N controls
   std::vector<FeedbackGain> gains;   // N feedback gains L_k (zero rows for clamped controls)
@@ -18,14 +21,14 @@ struct Trajectory {
   int horizon() const { return static_cast<int>(controls.size()); }
 };
 
-// The paper's Table III totals: Um = sum_k vm_k^2, Ua = sum_k (vv1_k^2 + vv2_k^2).
-struct ControlTotals {
-  double Um = 0.0;
-  double Ua = 0.0;
-};
-ControlTotals control_totals(const std::vector<Control>& controls);
+// The policy's control at step k for the actual state x, inside [lower, upper].
+template <int NX, int NU>
+typename Dims<NX, NU>::Control policy_control(const Trajectory<NX, NU>& plan, int k,
+                                              const typename Dims<NX, NU>::State& x,
+                                              const typename Dims<NX, NU>::Control& lower,
+                                              const typename Dims<NX, NU>::Control& upper) {
+  const typename Dims<NX, NU>::Control u = plan.controls[k] + plan.gains[k] * (x - plan.states[k]);
+  return u.cwiseMax(lower).cwiseMin(upper);
+}
 
-// The policy's control at step k for the actual state x, inside the box.
-Control policy_control(const Trajectory& plan, int k, const State& x, const ControlBounds& box);
-
-}  // namespace has
+}  // namespace has::engine

@@ -6,5 +6,5 @@ add_library(has_sim STATIC
   disturbance.cpp
   run_mode.cpp)
 target_include_directories(has_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(has_sim PUBLIC has_engine)
+target_link_libraries(has_sim PUBLIC has_ankle)
 target_compile_options(has_sim PRIVATE ${HAS_WARNINGS})

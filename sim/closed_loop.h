@@ -9,10 +9,10 @@
 
 #include <mujoco/mujoco.h>
 
-#include "engine/dynamics_model.h"
-#include "engine/ilqg.h"
-#include "engine/problem.h"
-#include "engine/trajectory.h"
+#include "ankle/dynamics_model.h"
+#include "ankle/ilqg.h"
+#include "ankle/problem.h"
+#include "ankle/trajectory.h"
 #include "model/reference_dynamics.h"
 #include "sim/disturbance.h"
 #include "sim/run_mode.h"

@@ -10,8 +10,8 @@
 
 #include <vector>
 
-#include "engine/problem.h"
-#include "engine/trajectory.h"
+#include "ankle/problem.h"
+#include "ankle/trajectory.h"
 #include "sim/run_mode.h"
 
 namespace has {

@@ -11,7 +11,7 @@
 #include <mujoco/mujoco.h>
 
 #include "app/studio/plan_request.h"
-#include "engine/planner_thread.h"
+#include "ankle/planner_thread.h"
 
 namespace has::studio {
 

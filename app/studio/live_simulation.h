@@ -29,7 +29,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "engine/planner_thread.h"
+#include "ankle/planner_thread.h"
 #include "model/ankle_model.h"
 #include "scenario/run_settings.h"
 #include "sim/closed_loop.h"

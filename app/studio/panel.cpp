@@ -12,7 +12,7 @@
 #include "app/studio/numbered_path.h"
 #include "app/studio/parameter_help.h"
 #include "app/studio/ui_text.h"
-#include "engine/trajectory.h"
+#include "ankle/trajectory.h"
 
 namespace has::studio {
 namespace {

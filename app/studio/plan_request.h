@@ -7,7 +7,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "engine/planner_thread.h"
+#include "ankle/planner_thread.h"
 #include "model/ankle_model.h"
 #include "scenario/scenario.h"
 

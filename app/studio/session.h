@@ -21,7 +21,7 @@
 #include "app/studio/comparison.h"
 #include "app/studio/live_simulation.h"
 #include "app/studio/plan_request.h"
-#include "engine/planner_thread.h"
+#include "ankle/planner_thread.h"
 #include "model/ankle_model.h"
 #include "scenario/scenario.h"
 

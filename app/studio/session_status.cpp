@@ -1,6 +1,6 @@
 #include "app/studio/session_status.h"
 
-#include "engine/trajectory.h"
+#include "ankle/trajectory.h"
 #include "scenario/scenario_json.h"
 
 namespace has::studio {

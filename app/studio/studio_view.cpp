@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "engine/trajectory.h"
+#include "ankle/trajectory.h"
 #include "model/reference_dynamics.h"
 #include "app/studio/ui_text.h"
 #include "render/render_error.h"

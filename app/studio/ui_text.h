@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string>
 
-#include "engine/ilqg.h"
+#include "ankle/ilqg.h"
 #include "scenario/run_settings.h"
 
 namespace has::studio {

@@ -10,8 +10,8 @@
 
 #include "certify/certificate.h"
 #include "certify/reduced_gradient.h"
-#include "engine/analytic_dynamics.h"
-#include "engine/ilqg.h"
+#include "ankle/analytic_dynamics.h"
+#include "ankle/ilqg.h"
 #include "paper_transcription.h"
 
 namespace has {

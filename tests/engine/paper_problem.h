@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/analytic_dynamics.h"
-#include "engine/problem.h"
-#include "engine/trajectory.h"
+#include "ankle/analytic_dynamics.h"
+#include "ankle/problem.h"
+#include "ankle/trajectory.h"
 #include "model/actuator_set.h"
 #include "model/ankle_model.h"
 #include "model/plant_types.h"

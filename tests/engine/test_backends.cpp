@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <random>
 
-#include "engine/analytic_dynamics.h"
-#include "engine/ilqg.h"
-#include "engine/mujoco_dynamics.h"
+#include "ankle/analytic_dynamics.h"
+#include "ankle/ilqg.h"
+#include "ankle/mujoco_dynamics.h"
 #include "model/muscle.h"
 #include "paper_problem.h"
 
@@ -127,7 +127,7 @@ TEST(MujocoBackend, SlackLawAndClonesAreIndependent) {
   const State near(0.06, 0.0, 0.1, 0.3, 0.0);
   MujocoDynamics hard(test::ankle_model(), test::kDt);
   hard.set_slack(SlackLaw::kHard, 0.01);
-  std::unique_ptr<DynamicsModel> smooth = hard.clone();
+  std::unique_ptr<DynamicsModel> smooth = hard.clone_model();
   smooth->set_slack(SlackLaw::kSmooth, 0.05);
   AnalyticDynamics hard_ref = test::analytic_dynamics(SlackLaw::kHard, 0.01, DiscreteScheme::kMujocoEuler);
   AnalyticDynamics smooth_ref = test::analytic_dynamics(SlackLaw::kSmooth, 0.05, DiscreteScheme::kMujocoEuler);

@@ -10,7 +10,7 @@
 #include <map>
 #include <tuple>
 
-#include "engine/best_optimum.h"
+#include "ankle/best_optimum.h"
 #include "paper_problem.h"
 
 namespace has {

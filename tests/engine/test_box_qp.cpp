@@ -12,9 +12,18 @@
 #include <random>
 
 #include "engine/box_qp.h"
+#include "model/plant_types.h"
 
 namespace has {
 namespace {
+
+// The engine's box QP at the ankle's three controls.
+using ControlHessian = engine::BoxHessian<kControlDim>;
+using ControlMask = engine::BoxMask<kControlDim>;
+using BoxQpResult = engine::BoxQpResult<kControlDim>;
+using engine::BoxQpStatus;
+using engine::restrict_to_free;
+using engine::solve_box_qp;
 
 double objective(const ControlHessian& H, const Control& g, const Control& x) {
   return 0.5 * x.dot(H * x) + g.dot(x);

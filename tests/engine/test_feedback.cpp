@@ -15,8 +15,8 @@
 #include <map>
 #include <tuple>
 
-#include "engine/best_optimum.h"
-#include "engine/mujoco_dynamics.h"
+#include "ankle/best_optimum.h"
+#include "ankle/mujoco_dynamics.h"
 #include "paper_problem.h"
 
 namespace has {

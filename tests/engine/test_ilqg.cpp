@@ -10,7 +10,7 @@
 #include <cmath>
 #include <tuple>
 
-#include "engine/ilqg.h"
+#include "ankle/ilqg.h"
 #include "paper_problem.h"
 
 namespace has {

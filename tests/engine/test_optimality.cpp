@@ -14,7 +14,7 @@
 #include <memory>
 #include <tuple>
 
-#include "engine/ilqg.h"
+#include "ankle/ilqg.h"
 #include "paper_problem.h"
 
 namespace has {
@@ -114,7 +114,7 @@ class LinearDynamics final : public DynamicsModel {
   }
   double dt() const override { return test::kDt; }
   void set_slack(SlackLaw, double) override {}
-  std::unique_ptr<DynamicsModel> clone() const override {
+  std::unique_ptr<DynamicsModel> clone_model() const override {
     return std::make_unique<LinearDynamics>(*this);
   }
 

@@ -21,7 +21,7 @@
 #include <map>
 #include <tuple>
 
-#include "engine/best_optimum.h"
+#include "ankle/best_optimum.h"
 #include "paper_problem.h"
 
 namespace has {

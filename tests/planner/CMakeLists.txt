@@ -1,3 +1,3 @@
 # The planner thread; the test command also builds and runs this under ThreadSanitizer.
 has_add_test(test_planner test_planner_thread.cpp)
-target_link_libraries(test_planner PRIVATE has_engine)
+target_link_libraries(test_planner PRIVATE has_ankle)

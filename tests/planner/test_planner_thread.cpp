@@ -7,8 +7,8 @@
 #include <set>
 #include <thread>
 
-#include "engine/analytic_dynamics.h"
-#include "engine/planner_thread.h"
+#include "ankle/analytic_dynamics.h"
+#include "ankle/planner_thread.h"
 
 namespace has {
 namespace {
@@ -28,7 +28,7 @@ class CountingDynamics final : public DynamicsModel {
   }
   double dt() const override { return inner_.dt(); }
   void set_slack(SlackLaw law, double width) override { inner_.set_slack(law, width); }
-  std::unique_ptr<DynamicsModel> clone() const override {
+  std::unique_ptr<DynamicsModel> clone_model() const override {
     return std::make_unique<CountingDynamics>(*this);
   }
 

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "engine/analytic_dynamics.h"
-#include "engine/best_optimum.h"
+#include "ankle/analytic_dynamics.h"
+#include "ankle/best_optimum.h"
 #include "model/ankle_model.h"
 #include "sim/closed_loop.h"
 

@@ -9,7 +9,7 @@
 
 #include "app/studio/session.h"
 #include "app/studio/session_status.h"
-#include "engine/trajectory.h"
+#include "ankle/trajectory.h"
 #include "scenario/scenario_json.h"
 #include "studio_test_support.h"
 

@@ -1,4 +1,4 @@
-#include "engine/mujoco_dynamics.h"
+#include "ankle/mujoco_dynamics.h"
 
 #include "model/actuator_callbacks.h"
 #include "model/mjcf_layout.h"
@@ -51,7 +51,7 @@ void MujocoDynamics::set_slack(SlackLaw law, double width) {
   }
 }
 
-std::unique_ptr<DynamicsModel> MujocoDynamics::clone() const {
+std::unique_ptr<DynamicsModel> MujocoDynamics::clone_model() const {
   return std::unique_ptr<DynamicsModel>(new MujocoDynamics(Unchecked{}, model_.get()));
 }
 

@@ -1,4 +1,4 @@
-#include "engine/best_optimum.h"
+#include "ankle/best_optimum.h"
 
 #include <chrono>
 #include <cmath>
@@ -40,7 +40,7 @@ bool beats(const IlqgResult& r, std::size_t index, const IlqgResult& best, std::
 Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalControlProblem& problem,
                                SlackLaw law, double width, const EscapeOptions& options,
                                const IlqgOptions& ilqg, const Start& start) {
-  std::unique_ptr<DynamicsModel> dynamics = prototype.clone();
+  std::unique_ptr<DynamicsModel> dynamics = prototype.clone_model();
   std::vector<Control> controls = start.controls;
   Solved solved;
   IlqgOptions stage_options = ilqg;
@@ -198,7 +198,7 @@ PlanResult single_start(const DynamicsModel& dynamics, const OptimalControlProbl
                         SlackLaw law, double width, const EscapeOptions& options,
                         const PlanHooks& hooks, Clock::time_point start) {
   Outcome outcome(hooks, start);
-  std::unique_ptr<DynamicsModel> copy = dynamics.clone();
+  std::unique_ptr<DynamicsModel> copy = dynamics.clone_model();
   copy->set_slack(law, width);
   Solved solved;
   solved.result = solve_ilqg(*copy, problem, std::vector<Control>(problem.horizon, Control::Zero()),

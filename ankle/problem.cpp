@@ -1,4 +1,4 @@
-#include "engine/problem.h"
+#include "ankle/problem.h"
 
 namespace has {
 
@@ -10,6 +10,11 @@ ControlBounds OptimalControlProblem::effective_bounds() const {
     box.upper[k] = 0.0;
   }
   return box;
+}
+
+engine::Problem<kStateDim, kControlDim> OptimalControlProblem::engine_problem() const {
+  const ControlBounds box = effective_bounds();
+  return {x0, horizon, &cost, box.lower, box.upper};
 }
 
 }  // namespace has

@@ -10,7 +10,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "engine/dynamics_model.h"
+#include "ankle/dynamics_model.h"
 #include "model/ankle_model.h"
 
 namespace has {
@@ -24,7 +24,7 @@ class MujocoDynamics final : public DynamicsModel {
   void linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) override;
   double dt() const override { return model_->opt.timestep; }
   void set_slack(SlackLaw law, double width) override;
-  std::unique_ptr<DynamicsModel> clone() const override;
+  std::unique_ptr<DynamicsModel> clone_model() const override;
 
  private:
   struct Unchecked {};

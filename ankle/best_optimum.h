@@ -1,4 +1,5 @@
-// Escaping the poor local optima of the slack strings. A muscle whose string is slack
+// The ankle's search for the best plan: escaping the poor local optima of the slack
+// strings. A muscle whose string is slack
 // has no gradient, so ILQG started from zero controls can stall far from the best
 // plan (the pneumatic-only runs do). plan_best() runs ILQG from several starts and
 // keeps the cheapest result under the requested slack law:
@@ -18,9 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/dynamics_model.h"
-#include "engine/ilqg.h"
-#include "engine/problem.h"
+#include "ankle/dynamics_model.h"
+#include "ankle/ilqg.h"
+#include "ankle/problem.h"
+#include "engine/plan_result.h"
 #include "engine/thread_pool.h"
 
 namespace has {
@@ -45,31 +47,9 @@ struct EscapeOptions {
   double budget_ms = 0.0;
 };
 
-struct StartReport {
-  std::string label;  // "zero", "co-contraction 0.3", "from motor", ...
-  double cost = 0.0;  // under the requested slack law
-  int iterations = 0; // ILQG iterations over all continuation stages
-  IlqgTermination termination = IlqgTermination::kMaxIterations;
-};
-
-struct PlanResult {
-  IlqgResult best;               // its cost_history and iterations cover the winning start only
-  std::string best_start;
-  std::vector<StartReport> starts;  // the requested set's starts that have finished
-  double total_ms = 0.0;         // every start included
-  bool cancelled = false;        // a start was cancelled (options.ilqg.cancel): incomplete
-  bool budget_exhausted = false; // the time budget stopped a start: the best found in time
-};
-
-struct PlanHooks {
-  ThreadPool* pool = nullptr;  // null: ThreadPool::shared()
-  // Called, one call at a time, from the solving threads each time a finished start of
-  // the requested set beats the best so far (the first one included); `so_far` lists
-  // the starts finished until then.
-  std::function<void(const PlanResult& so_far)> on_improvement;
-  // Called from the solving threads after each accepted ILQG iteration of any start.
-  std::function<void(const std::string& start, int iteration, double cost)> on_progress;
-};
+using engine::StartReport;
+using PlanResult = engine::PlanResult<kStateDim, kControlDim>;
+using PlanHooks = engine::PlanHooks<kStateDim, kControlDim>;
 
 // `dynamics` carries the requested slack law (law, width); copies are made per start.
 PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem& problem,

@@ -1,10 +1,9 @@
-#include "engine/trajectory.h"
+#include "ankle/trajectory.h"
 
 namespace has {
 
 Control policy_control(const Trajectory& plan, int k, const State& x, const ControlBounds& box) {
-  const Control u = plan.controls[k] + plan.gains[k] * (x - plan.states[k]);
-  return u.cwiseMax(box.lower).cwiseMin(box.upper);
+  return engine::policy_control(plan, k, x, box.lower, box.upper);
 }
 
 ControlTotals control_totals(const std::vector<Control>& controls) {

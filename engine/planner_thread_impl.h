@@ -1,13 +1,20 @@
+// The definitions of engine/planner_thread.h (templates). Included once per plant, by
+// the translation unit that instantiates PlannerThread for its Request.
+#pragma once
+
 #include "engine/planner_thread.h"
 
-namespace has {
+namespace has::engine {
 
-PlannerThread::PlannerThread(ThreadPool* pool)
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+PlannerThread<NX, NU, Request>::PlannerThread(ThreadPool* pool)
     : pool_(pool ? pool : &ThreadPool::shared()), thread_([this] { run(); }) {}
 
-PlannerThread::~PlannerThread() { stop(); }
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+PlannerThread<NX, NU, Request>::~PlannerThread() { stop(); }
 
-std::uint64_t PlannerThread::submit(PlanRequest request) {
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+std::uint64_t PlannerThread<NX, NU, Request>::submit(Request request) {
   std::lock_guard<std::mutex> lock(mutex_);
   const std::uint64_t id = next_id_++;
   if (pending_) ++superseded_;
@@ -17,13 +24,15 @@ std::uint64_t PlannerThread::submit(PlanRequest request) {
   return id;
 }
 
-std::shared_ptr<const PublishedPlan> PlannerThread::latest() const {
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+auto PlannerThread<NX, NU, Request>::latest() const -> std::shared_ptr<const Published> {
   std::lock_guard<std::mutex> lock(mutex_);
   return published_;
 }
 
-std::shared_ptr<const PublishedPlan> PlannerThread::wait_for(std::uint64_t id,
-                                                             std::chrono::milliseconds timeout) const {
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+auto PlannerThread<NX, NU, Request>::wait_for(std::uint64_t id, std::chrono::milliseconds timeout) const
+    -> std::shared_ptr<const Published> {
   std::unique_lock<std::mutex> lock(mutex_);
   const bool answered = changed_.wait_for(lock, timeout, [&] {
     return published_ && (published_->request_id > id || (published_->request_id == id && published_->final));
@@ -31,14 +40,16 @@ std::shared_ptr<const PublishedPlan> PlannerThread::wait_for(std::uint64_t id,
   return answered ? published_ : nullptr;
 }
 
-void PlannerThread::cancel() {
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+void PlannerThread<NX, NU, Request>::cancel() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (pending_) ++superseded_;
   pending_.reset();
   cancel_.store(true);
 }
 
-PlannerProgress PlannerThread::progress() const {
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+PlannerProgress PlannerThread<NX, NU, Request>::progress() const {
   std::lock_guard<std::mutex> lock(progress_mutex_);
   PlannerProgress copy = progress_;
   if (copy.busy) {
@@ -47,12 +58,14 @@ PlannerProgress PlannerThread::progress() const {
   return copy;
 }
 
-std::uint64_t PlannerThread::superseded_count() const {
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+std::uint64_t PlannerThread<NX, NU, Request>::superseded_count() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return superseded_;
 }
 
-void PlannerThread::stop() {
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+void PlannerThread<NX, NU, Request>::stop() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
@@ -62,9 +75,10 @@ void PlannerThread::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
-void PlannerThread::run() {
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+void PlannerThread<NX, NU, Request>::run() {
   for (;;) {
-    std::pair<std::uint64_t, PlanRequest> job;
+    std::pair<std::uint64_t, Request> job;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       changed_.wait(lock, [&] { return stopping_ || pending_.has_value(); });
@@ -86,9 +100,10 @@ void PlannerThread::run() {
   }
 }
 
-void PlannerThread::publish(std::uint64_t id, const PlanRequest& request, const PlanResult& result,
-                            bool final) {
-  auto plan = std::make_shared<PublishedPlan>();
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+void PlannerThread<NX, NU, Request>::publish(std::uint64_t id, const Request& request,
+                                            const PlanResult<NX, NU>& result, bool final) {
+  auto plan = std::make_shared<Published>();
   plan->request_id = id;
   plan->final = final;
   plan->request = request;
@@ -98,7 +113,8 @@ void PlannerThread::publish(std::uint64_t id, const PlanRequest& request, const 
   changed_.notify_all();
 }
 
-void PlannerThread::note_progress(const std::string& start, int iteration, double cost) {
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+void PlannerThread<NX, NU, Request>::note_progress(const std::string& start, int iteration, double cost) {
   std::lock_guard<std::mutex> lock(progress_mutex_);
   progress_.start = start;
   progress_.iteration = iteration;
@@ -108,29 +124,15 @@ void PlannerThread::note_progress(const std::string& start, int iteration, doubl
 
 // Publishes each improvement as it comes; the last one again as final unless the
 // solve was stopped, in which case the best so far stays published as it was.
-void PlannerThread::solve(std::uint64_t id, const PlanRequest& request) {
-  EscapeOptions escape = request.escape;
-  escape.ilqg.cancel = &cancel_;
-  PlanResult result;
-  if (!escape.enabled && !request.warm_start.empty()) {
-    std::unique_ptr<DynamicsModel> dynamics = request.dynamics->clone();
-    dynamics->set_slack(request.slack, request.slack_width);
-    IlqgResult r = solve_ilqg(*dynamics, request.problem, request.warm_start, escape.ilqg);
-    result.total_ms = r.solve_ms;
-    result.best_start = "warm start";
-    result.starts.push_back({"warm start", r.cost, r.iterations, r.termination});
-    result.cancelled = r.termination == IlqgTermination::kCancelled;
-    result.budget_exhausted = r.termination == IlqgTermination::kTimeBudget;
-    result.best = std::move(r);
-  } else {
-    PlanHooks hooks;
-    hooks.pool = pool_;
-    hooks.on_improvement = [&](const PlanResult& so_far) { publish(id, request, so_far, false); };
-    hooks.on_progress = [this](const std::string& start, int iteration, double cost) {
-      note_progress(start, iteration, cost);
-    };
-    result = plan_best(*request.dynamics, request.problem, request.slack, request.slack_width, escape, hooks);
-  }
+template <int NX, int NU, PlanRequestFor<NX, NU> Request>
+void PlannerThread<NX, NU, Request>::solve(std::uint64_t id, const Request& request) {
+  PlanHooks<NX, NU> hooks;
+  hooks.pool = pool_;
+  hooks.on_improvement = [&](const PlanResult<NX, NU>& so_far) { publish(id, request, so_far, false); };
+  hooks.on_progress = [this](const std::string& start, int iteration, double cost) {
+    note_progress(start, iteration, cost);
+  };
+  const PlanResult<NX, NU> result = request.solve(hooks, &cancel_);
   if (result.cancelled) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++superseded_;
@@ -140,4 +142,4 @@ void PlannerThread::solve(std::uint64_t id, const PlanRequest& request) {
   publish(id, request, result, true);
 }
 
-}  // namespace has
+}  // namespace has::engine

@@ -1,7 +1,7 @@
 // The analytic reference model (model/reference_dynamics.h) as a DynamicsModel.
 #pragma once
 
-#include "engine/dynamics_model.h"
+#include "ankle/dynamics_model.h"
 #include "model/reference_dynamics.h"
 
 namespace has {
@@ -14,7 +14,7 @@ class AnalyticDynamics final : public DynamicsModel {
   void linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) override;
   double dt() const override { return dt_; }
   void set_slack(SlackLaw law, double width) override;
-  std::unique_ptr<DynamicsModel> clone() const override;
+  std::unique_ptr<DynamicsModel> clone_model() const override;
 
   const PlantParameters& parameters() const { return params_; }
 

@@ -1,4 +1,4 @@
-#include "engine/analytic_dynamics.h"
+#include "ankle/analytic_dynamics.h"
 
 #include <stdexcept>
 
@@ -25,7 +25,7 @@ void AnalyticDynamics::set_slack(SlackLaw law, double width) {
   params_.slack_width = width;
 }
 
-std::unique_ptr<DynamicsModel> AnalyticDynamics::clone() const {
+std::unique_ptr<DynamicsModel> AnalyticDynamics::clone_model() const {
   return std::make_unique<AnalyticDynamics>(*this);
 }
 

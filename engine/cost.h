@@ -1,0 +1,54 @@
+// The cost as the engine sees it (paper eq. 14 in general form):
+//   J = sum_{k<N} l_k(x_k, u_k) + V_N(x_N)
+// with, per knot, l and its derivatives lx, lu, lxx, lux, luu, and at the end V, Vx,
+// Vxx. The backward pass adds them to the dynamics' terms (Q_x = l_x + A'V_x, ...).
+#pragma once
+
+#include <vector>
+
+#include "engine/plant.h"
+
+namespace has::engine {
+
+template <int NX, int NU>
+struct KnotDerivatives {
+  using D = Dims<NX, NU>;
+  typename D::State lx;
+  typename D::Control lu;
+  typename D::StateMatrix lxx;
+  typename D::FeedbackGain lux;  // d2 l / du dx
+  typename D::ControlHessian luu;
+};
+
+template <int NX, int NU>
+struct TerminalDerivatives {
+  using D = Dims<NX, NU>;
+  typename D::State Vx;
+  typename D::StateMatrix Vxx;
+};
+
+template <int NX, int NU>
+class Cost {
+ public:
+  using State = typename Dims<NX, NU>::State;
+  using Control = typename Dims<NX, NU>::Control;
+
+  virtual ~Cost() = default;
+
+  // l_k(x, u) at knot k in [0, N), and its derivatives written into *d (every field).
+  virtual double running(int k, const State& x, const Control& u) const = 0;
+  virtual void running_derivatives(int k, const State& x, const Control& u,
+                                   KnotDerivatives<NX, NU>* d) const = 0;
+  // V_N(x) and its derivatives.
+  virtual double terminal(const State& x) const = 0;
+  virtual void terminal_derivatives(const State& x, TerminalDerivatives<NX, NU>* d) const = 0;
+
+  // J of a trajectory: N + 1 states, N controls.
+  double total(const std::vector<State>& states, const std::vector<Control>& controls) const {
+    double v = terminal(states.back());
+    for (int k = 0; k < static_cast<int>(controls.size()); ++k) v += running(k, states[k], controls[k]);
+    return v;
+  }
+};
+
+}  // namespace has::engine

@@ -1,0 +1,434 @@
+// The definitions of engine/ilqg.h's templates. Included once per plant, by the
+// translation unit that instantiates them (e.g. ankle/ilqg.cpp), not by users.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "engine/box_qp.h"
+#include "engine/ilqg.h"
+
+namespace has::engine {
+namespace ilqg_detail {
+
+using Clock = std::chrono::steady_clock;
+
+inline double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+template <class State>
+bool all_finite(const std::vector<State>& states) {
+  for (const State& x : states) if (!x.allFinite()) return false;
+  return true;
+}
+
+// The value function's expected decrease for a step alpha: -(alpha d1 + alpha^2 d2).
+// d1 = sum l'Qu, d2 = sum l'Quu l / 2 over the knots; with gaps, g1 and g2 are
+// Crocoddyl's d_g and d_q (the step's terms plus the gaps' own).
+struct ExpectedDecrease {
+  double d1 = 0.0, d2 = 0.0;
+  double g1 = 0.0, g2 = 0.0;
+  double at(double alpha) const { return -(alpha * d1 + alpha * alpha * d2); }
+};
+
+template <int NX, int NU>
+class IlqgSolver {
+ public:
+  using D = Dims<NX, NU>;
+  using State = typename D::State;
+  using Control = typename D::Control;
+  using StateMatrix = typename D::StateMatrix;
+  using ControlMatrix = typename D::ControlMatrix;
+  using FeedbackGain = typename D::FeedbackGain;
+  using ControlHessian = typename D::ControlHessian;
+
+  IlqgSolver(Plant<NX, NU>& dynamics, const Problem<NX, NU>& problem, const IlqgOptions& options)
+      : dynamics_(dynamics), problem_(problem), cost_(*problem.cost), options_(options),
+        n_(problem.horizon), A_(n_), B_(n_), feedforward_(n_, Control::Zero()),
+        gains_(n_, FeedbackGain::Zero()) {}
+
+  IlqgResult<NX, NU> solve(const std::vector<Control>& initial_controls,
+                   const std::vector<State>* initial_states);
+
+ private:
+  bool initialise(const std::vector<Control>& initial_controls, const std::vector<State>* initial_states);
+  bool backward_pass(ExpectedDecrease* expected);
+  void linearize_all();
+  bool line_search(const ExpectedDecrease& expected, double* new_cost);
+  void forward_pass(double alpha, std::vector<State>* states, std::vector<Control>* controls);
+  double predicted_decrease(const ExpectedDecrease& expected, double alpha) const;
+  bool acceptable(double decrease, double predicted) const;
+  void close_gaps();
+  double feedforward_size() const;
+  void increase_mu();
+  void decrease_mu();
+  void finish(IlqgTermination reason, bool derivatives_current);
+
+  Plant<NX, NU>& dynamics_;
+  const Problem<NX, NU>& problem_;
+  const Cost<NX, NU>& cost_;
+  const IlqgOptions& options_;
+  const int n_;
+  std::vector<StateMatrix> A_;
+  std::vector<ControlMatrix> B_;
+  std::vector<Control> feedforward_;
+  std::vector<FeedbackGain> gains_;
+  std::vector<State> trial_states_;
+  std::vector<Control> trial_controls_;
+  // Feasibility-driven DDP (Mastalli et al. 2020): while the states are a guess, not a
+  // rollout, gaps_[k] = F(x_{k-1}, u_{k-1}) - x_k (gaps_[0] = 0, x_0 is given). The
+  // backward pass then stores Vx_, Vxx_ for the gaps' share of the expected decrease,
+  // and the forward pass keeps (1 - alpha) of each gap; a full step closes them all.
+  bool feasible_ = true;
+  double accepted_alpha_ = 1.0;
+  std::vector<State> gaps_;
+  std::vector<State> trial_next_;  // F(x~_k, u~_k) of the last forward pass
+  std::vector<State> Vx_;
+  std::vector<StateMatrix> Vxx_;
+  double mu_ = 0.0, dmu_ = 1.0;
+  IlqgResult<NX, NU> result_;
+};
+
+template <int NX, int NU>
+void IlqgSolver<NX, NU>::linearize_all() {
+  const auto start = Clock::now();
+  for (int k = 0; k < n_; ++k) {
+    dynamics_.linearize(result_.plan.states[k], result_.plan.controls[k], &A_[k], &B_[k]);
+  }
+  result_.timing.derivatives_ms += ms_since(start);
+}
+
+// Eqs. (15) to (17) with box-constrained feedforward terms. False when a free block
+// of Q_uu is not positive definite (the caller raises mu and tries again).
+template <int NX, int NU>
+bool IlqgSolver<NX, NU>::backward_pass(ExpectedDecrease* expected) {
+  const auto start = Clock::now();
+  TerminalDerivatives<NX, NU> terminal;
+  cost_.terminal_derivatives(result_.plan.states.back(), &terminal);
+  StateMatrix Vxx = terminal.Vxx;
+  State Vx = terminal.Vx;
+  if (!feasible_) {
+    Vx += Vxx * gaps_[n_];
+    Vx_[n_] = Vx;
+    Vxx_[n_] = Vxx;
+  }
+  *expected = {};
+  bool ok = true;
+  KnotDerivatives<NX, NU> l_k;
+  for (int k = n_ - 1; k >= 0 && ok; --k) {
+    const StateMatrix& A = A_[k];
+    const ControlMatrix& B = B_[k];
+    const Control& u = result_.plan.controls[k];
+    cost_.running_derivatives(k, result_.plan.states[k], u, &l_k);
+    const StateMatrix VxxA = Vxx * A;
+    const ControlMatrix VxxB = Vxx * B;
+    const Control Qu = l_k.lu + B.transpose() * Vx;
+    const State Qx = l_k.lx + A.transpose() * Vx;
+    const StateMatrix Qxx = l_k.lxx + A.transpose() * VxxA;
+    const ControlHessian Quu = l_k.luu + B.transpose() * VxxB;
+    const FeedbackGain Qux = l_k.lux + B.transpose() * VxxA;
+    // Regularised on the state side (V_xx + mu I), so the step shrinks evenly in all
+    // directions: Q~uu = Quu + mu B'B, Q~ux = Qux + mu B'A.
+    const ControlHessian Quu_reg = Quu + mu_ * (B.transpose() * B);
+    const FeedbackGain Qux_reg = Qux + mu_ * (B.transpose() * A);
+
+    // A previous failed pass may have left a non-finite warm start.
+    const Control warm = feedforward_[k].allFinite() ? feedforward_[k] : Control::Zero();
+    const BoxQpResult<NU> qp = solve_box_qp(Quu_reg, Qu, problem_.lower - u, problem_.upper - u, warm);
+    if (qp.status == BoxQpStatus::kNotPositiveDefinite) {
+      ok = false;
+      break;
+    }
+    // The clamped rows of the gains are zero: solving with the QP's factor of the
+    // identity-padded free block gives exactly that from zeroed right-hand rows.
+    // Column by column: Eigen's matrix right-hand side takes its blocked path here.
+    FeedbackGain L;
+    for (int c = 0; c < NX; ++c) {
+      Control column = Qux_reg.col(c);
+      for (int j = 0; j < NU; ++j) if (!qp.free[j]) column[j] = 0.0;
+      L.col(c) = -qp.factor.solve(column);
+    }
+    const Control& l = qp.x;
+    feedforward_[k] = l;
+    gains_[k] = L;
+
+    expected->d1 += l.dot(Qu);
+    expected->d2 += 0.5 * l.dot(Quu * l);
+    const ControlMatrix LtQuu = L.transpose() * Quu;
+    Vx = Qx + LtQuu * l + L.transpose() * Qu + Qux.transpose() * l;
+    Vxx = Qxx + LtQuu * L + L.transpose() * Qux + Qux.transpose() * L;
+    Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
+    if (!feasible_) {
+      Vx += Vxx * gaps_[k];  // the value at the guessed x_k, seen from the rollout's
+      Vx_[k] = Vx;
+      Vxx_[k] = Vxx;
+    }
+  }
+  if (ok && !feasible_) {
+    expected->g1 = -expected->d1;
+    expected->g2 = -2.0 * expected->d2;
+    for (int k = 1; k <= n_; ++k) {
+      expected->g1 -= Vx_[k].dot(gaps_[k]);
+      expected->g2 += gaps_[k].dot(Vxx_[k] * gaps_[k]);
+    }
+  }
+  result_.timing.backward_ms += ms_since(start);
+  return ok;
+}
+
+template <int NX, int NU>
+void IlqgSolver<NX, NU>::forward_pass(double alpha, std::vector<State>* states,
+                              std::vector<Control>* controls) {
+  const Trajectory<NX, NU>& plan = result_.plan;
+  (*states)[0] = problem_.x0;
+  for (int k = 0; k < n_; ++k) {
+    const Control u = plan.controls[k] + alpha * feedforward_[k] +
+                      gains_[k] * ((*states)[k] - plan.states[k]);
+    (*controls)[k] = u.cwiseMax(problem_.lower).cwiseMin(problem_.upper);
+    const State next = dynamics_.step((*states)[k], (*controls)[k]);
+    if (feasible_) {
+      (*states)[k + 1] = next;
+    } else {
+      trial_next_[k + 1] = next;
+      (*states)[k + 1] = next - (1.0 - alpha) * gaps_[k + 1];
+    }
+  }
+}
+
+// The model's decrease for a step alpha. With gaps (Mastalli et al. 2020, eq. 16 in
+// our signs) it adds what closing (alpha of) them is worth to the value function.
+template <int NX, int NU>
+double IlqgSolver<NX, NU>::predicted_decrease(const ExpectedDecrease& expected, double alpha) const {
+  if (feasible_) return expected.at(alpha);
+  double dv = 0.0;
+  for (int k = 1; k <= n_; ++k) {
+    dv -= gaps_[k].dot(Vxx_[k] * (trial_states_[k] - result_.plan.states[k]));
+  }
+  return alpha * (expected.g1 + dv) + 0.5 * alpha * alpha * (expected.g2 - 2.0 * dv);
+}
+
+// Armijo on the true cost. While gaps remain the cost of the guessed states may rise
+// as they close: a rise within twice the predicted one is accepted then (Crocoddyl).
+template <int NX, int NU>
+bool IlqgSolver<NX, NU>::acceptable(double decrease, double predicted) const {
+  if (!feasible_ && predicted < 0.0) return decrease > 2.0 * predicted;
+  return decrease > 0.0 && (predicted <= 0.0 || decrease > options_.armijo * predicted);
+}
+
+// Backtracking on alpha: accept the first step that lowers the true cost by at least a
+// fraction of what the quadratic model predicted. Never accepts a higher cost.
+template <int NX, int NU>
+bool IlqgSolver<NX, NU>::line_search(const ExpectedDecrease& expected, double* new_cost) {
+  const auto start = Clock::now();
+  trial_states_.resize(n_ + 1);
+  trial_controls_.resize(n_);
+  bool accepted = false;
+  double alpha = 1.0;
+  for (int step = 0; step < options_.line_search_steps && !accepted; ++step, alpha *= 0.5) {
+    forward_pass(alpha, &trial_states_, &trial_controls_);
+    if (!all_finite(trial_states_)) continue;
+    const double cost = cost_.total(trial_states_, trial_controls_);
+    accepted = acceptable(result_.cost - cost, predicted_decrease(expected, alpha));
+    if (accepted) {
+      *new_cost = cost;
+      accepted_alpha_ = alpha;
+    }
+  }
+  result_.timing.line_search_ms += ms_since(start);
+  return accepted;
+}
+
+// Tassa's measure of the step's size: the largest feedforward relative to the control.
+template <int NX, int NU>
+double IlqgSolver<NX, NU>::feedforward_size() const {
+  double sum = 0.0;
+  for (int k = 0; k < n_; ++k) {
+    const Control& u = result_.plan.controls[k];
+    sum += (feedforward_[k].cwiseAbs().array() / (u.cwiseAbs().array() + 1.0)).maxCoeff();
+  }
+  return sum / n_;
+}
+
+template <int NX, int NU>
+void IlqgSolver<NX, NU>::increase_mu() {
+  dmu_ = std::max(dmu_ * options_.mu_factor, options_.mu_factor);
+  mu_ = std::max(mu_ * dmu_, options_.mu_min);
+}
+
+template <int NX, int NU>
+void IlqgSolver<NX, NU>::decrease_mu() {
+  dmu_ = std::min(dmu_ / options_.mu_factor, 1.0 / options_.mu_factor);
+  mu_ = mu_ * dmu_ > options_.mu_min ? mu_ * dmu_ : 0.0;
+}
+
+// The returned gains belong to a backward pass at the final trajectory, unregularised
+// (mu = 0, raised only if that pass fails): the solver's mu may end large under the
+// hard slack law, and gains computed with it would track little but the pressures.
+template <int NX, int NU>
+void IlqgSolver<NX, NU>::finish(IlqgTermination reason, bool derivatives_current) {
+  result_.termination = reason;
+  result_.mu = mu_;
+  if (reason != IlqgTermination::kNonFiniteStart && reason != IlqgTermination::kCancelled) {
+    if (!derivatives_current) linearize_all();
+    ExpectedDecrease unused;
+    mu_ = 0.0;
+    dmu_ = 1.0;
+    while (!backward_pass(&unused) && mu_ < options_.mu_max) increase_mu();
+  }
+  result_.plan.gains = gains_;
+}
+
+// The controls projected into the box; the states either their rollout or, for a
+// feasibility-driven start, the guess (x_0 replaced by the problem's) with its gaps.
+template <int NX, int NU>
+bool IlqgSolver<NX, NU>::initialise(const std::vector<Control>& initial_controls,
+                            const std::vector<State>* initial_states) {
+  Trajectory<NX, NU>& plan = result_.plan;
+  plan.controls.assign(n_, Control::Zero());
+  for (int k = 0; k < n_ && k < static_cast<int>(initial_controls.size()); ++k) {
+    plan.controls[k] = initial_controls[k].cwiseMax(problem_.lower).cwiseMin(problem_.upper);
+  }
+  feasible_ = initial_states == nullptr;
+  if (feasible_) {
+    plan.states = engine::rollout(dynamics_, problem_.x0, plan.controls);
+  } else {
+    plan.states = *initial_states;
+    plan.states.resize(n_ + 1, problem_.x0);
+    plan.states[0] = problem_.x0;
+    gaps_.assign(n_ + 1, State::Zero());
+    for (int k = 0; k < n_; ++k) {
+      gaps_[k + 1] = dynamics_.step(plan.states[k], plan.controls[k]) - plan.states[k + 1];
+    }
+    trial_next_.assign(n_ + 1, State::Zero());
+    Vx_.assign(n_ + 1, State::Zero());
+    Vxx_.assign(n_ + 1, StateMatrix::Zero());
+  }
+  return all_finite(plan.states);
+}
+
+// Ends the infeasible phase: the trajectory becomes the rollout of its controls.
+template <int NX, int NU>
+void IlqgSolver<NX, NU>::close_gaps() {
+  feasible_ = true;
+  result_.plan.states = engine::rollout(dynamics_, problem_.x0, result_.plan.controls);
+  result_.cost = cost_.total(result_.plan.states, result_.plan.controls);
+  result_.cost_history.push_back(result_.cost);
+}
+
+template <int NX, int NU>
+IlqgResult<NX, NU> IlqgSolver<NX, NU>::solve(const std::vector<Control>& initial_controls,
+                             const std::vector<State>* initial_states) {
+  const auto start_time = Clock::now();
+  Trajectory<NX, NU>& plan = result_.plan;
+  const bool finite = initialise(initial_controls, initial_states);
+  result_.timing.rollout_ms = ms_since(start_time);
+  if (!finite) {
+    finish(IlqgTermination::kNonFiniteStart, false);
+    result_.solve_ms = ms_since(start_time);
+    return result_;
+  }
+  result_.cost = cost_.total(plan.states, plan.controls);
+  result_.cost_history.push_back(result_.cost);
+  mu_ = options_.mu_initial;
+  bool need_derivatives = true;
+  IlqgTermination reason = IlqgTermination::kMaxIterations;
+  while (result_.iterations < options_.max_iterations) {
+    if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) {
+      reason = IlqgTermination::kCancelled;
+      break;
+    }
+    if (Clock::now() > options_.deadline) {
+      reason = IlqgTermination::kTimeBudget;
+      break;
+    }
+    if (need_derivatives) {
+      linearize_all();
+      need_derivatives = false;
+    }
+    ExpectedDecrease expected;
+    if (!backward_pass(&expected)) {
+      increase_mu();
+      if (mu_ > options_.mu_max) { reason = IlqgTermination::kNoDescent; break; }
+      continue;
+    }
+    ++result_.iterations;
+    result_.feedforward_norm = feedforward_size();
+    if (feasible_ && result_.feedforward_norm < options_.gradient_tolerance && mu_ < 1e-5) {
+      reason = IlqgTermination::kGradientConverged;
+      break;
+    }
+    double new_cost = 0.0;
+    if (!line_search(expected, &new_cost)) {
+      increase_mu();
+      if (mu_ > options_.mu_max) { reason = IlqgTermination::kNoDescent; break; }
+      continue;
+    }
+    const double relative = (result_.cost - new_cost) / std::max(std::abs(result_.cost), 1e-300);
+    const bool was_feasible = feasible_;
+    plan.states.swap(trial_states_);
+    plan.controls.swap(trial_controls_);
+    result_.cost = new_cost;
+    result_.cost_history.push_back(new_cost);
+    decrease_mu();
+    need_derivatives = true;
+    if (options_.on_iteration) options_.on_iteration(result_.iterations, new_cost);
+    if (!was_feasible) {
+      // A full step closes every gap; a partial one keeps (1 - alpha) of each.
+      if (accepted_alpha_ == 1.0) feasible_ = true;
+      else for (int k = 1; k <= n_; ++k) gaps_[k] = trial_next_[k] - plan.states[k];
+      continue;
+    }
+    if (relative < options_.cost_tolerance) { reason = IlqgTermination::kCostConverged; break; }
+  }
+  if (!feasible_) {
+    close_gaps();
+    need_derivatives = true;
+  }
+  // A_, B_ still belong to the final trajectory unless it changed since the last pass.
+  finish(reason, !need_derivatives);
+  result_.solve_ms = ms_since(start_time);
+  return result_;
+}
+
+}  // namespace ilqg_detail
+
+template <int NX, int NU>
+std::vector<typename Dims<NX, NU>::State> rollout(Plant<NX, NU>& dynamics,
+                                                  const typename Dims<NX, NU>::State& x0,
+                                                  const std::vector<typename Dims<NX, NU>::Control>& controls) {
+  std::vector<typename Dims<NX, NU>::State> states(controls.size() + 1);
+  states[0] = x0;
+  for (size_t k = 0; k < controls.size(); ++k) states[k + 1] = dynamics.step(states[k], controls[k]);
+  return states;
+}
+
+template <int NX, int NU>
+IlqgResult<NX, NU> solve_ilqg(Plant<NX, NU>& dynamics, const Problem<NX, NU>& problem,
+                              const std::vector<typename Dims<NX, NU>::Control>& initial_controls,
+                              const IlqgOptions& options) {
+  return ilqg_detail::IlqgSolver<NX, NU>(dynamics, problem, options).solve(initial_controls, nullptr);
+}
+
+template <int NX, int NU>
+IlqgResult<NX, NU> solve_fddp(Plant<NX, NU>& dynamics, const Problem<NX, NU>& problem,
+                              const std::vector<typename Dims<NX, NU>::State>& initial_states,
+                              const std::vector<typename Dims<NX, NU>::Control>& initial_controls,
+                              const IlqgOptions& options) {
+  return ilqg_detail::IlqgSolver<NX, NU>(dynamics, problem, options).solve(initial_controls, &initial_states);
+}
+
+// Instantiates the solver for one plant's dimensions (in that plant's adapter .cpp).
+#define HAS_ENGINE_INSTANTIATE_ILQG(NX, NU)                                                        \
+  template IlqgResult<NX, NU> solve_ilqg<NX, NU>(Plant<NX, NU>&, const Problem<NX, NU>&,           \
+                                                 const std::vector<Dims<NX, NU>::Control>&,         \
+                                                 const IlqgOptions&);                               \
+  template IlqgResult<NX, NU> solve_fddp<NX, NU>(Plant<NX, NU>&, const Problem<NX, NU>&,           \
+                                                 const std::vector<Dims<NX, NU>::State>&,           \
+                                                 const std::vector<Dims<NX, NU>::Control>&,         \
+                                                 const IlqgOptions&);                               \
+  template std::vector<Dims<NX, NU>::State> rollout<NX, NU>(                                        \
+      Plant<NX, NU>&, const Dims<NX, NU>::State&, const std::vector<Dims<NX, NU>::Control>&)
+
+}  // namespace has::engine

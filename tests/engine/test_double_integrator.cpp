@@ -1,0 +1,155 @@
+// The engine against a plant it has never seen: a discrete double integrator
+// x = (position, velocity), u = force, with a quadratic cost that has state, control
+// and cross terms and a terminal weight. Unconstrained (the box is far away), this is
+// LQR: the optimum is u_k = -K_k x_k with K_k from the discrete Riccati recursion, and
+// its cost is x0' P_0 x0. The test links has_engine only (tests/engine/CMakeLists.txt),
+// so it also shows that the engine needs nothing of the ankle.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "engine/ilqg.h"
+#include "engine/ilqg_solver.h"
+
+namespace has::engine {
+namespace {
+
+using D = Dims<2, 1>;
+using State = D::State;
+using Control = D::Control;
+
+constexpr double kH = 0.1;   // time step
+constexpr int kSteps = 40;
+
+class DoubleIntegrator final : public Plant<2, 1> {
+ public:
+  State step(const State& x, const Control& u) override { return A() * x + B() * u; }
+  void linearize(const State&, const Control&, StateMatrix* a, ControlMatrix* b) override {
+    *a = A();
+    *b = B();
+  }
+  double dt() const override { return kH; }
+  std::unique_ptr<Plant> clone() const override { return std::make_unique<DoubleIntegrator>(*this); }
+
+  static StateMatrix A() { return (StateMatrix() << 1.0, kH, 0.0, 1.0).finished(); }
+  static ControlMatrix B() { return (ControlMatrix() << 0.5 * kH * kH, kH).finished(); }
+};
+
+// l = x'Qx + u'Ru + 2 u'Sx, V_N = x'Px: every derivative of the cost interface non-zero.
+struct LqCost final : Cost<2, 1> {
+  D::StateMatrix Q = (D::StateMatrix() << 2.0, 0.3, 0.3, 0.5).finished();
+  D::ControlHessian R = D::ControlHessian::Constant(0.7);
+  D::FeedbackGain S = (D::FeedbackGain() << 0.2, 0.1).finished();
+  D::StateMatrix P = (D::StateMatrix() << 5.0, 1.0, 1.0, 3.0).finished();
+
+  double running(int, const State& x, const Control& u) const override {
+    return x.dot(Q * x) + u.dot(R * u) + 2.0 * u.dot(S * x);
+  }
+  void running_derivatives(int, const State& x, const Control& u, KnotDerivatives<2, 1>* d) const override {
+    d->lx = 2.0 * (Q * x + S.transpose() * u);
+    d->lu = 2.0 * (R * u + S * x);
+    d->lxx = 2.0 * Q;
+    d->luu = 2.0 * R;
+    d->lux = 2.0 * S;
+  }
+  double terminal(const State& x) const override { return x.dot(P * x); }
+  void terminal_derivatives(const State& x, TerminalDerivatives<2, 1>* d) const override {
+    d->Vx = 2.0 * P * x;
+    d->Vxx = 2.0 * P;
+  }
+};
+
+// The discrete Riccati recursion with a cross term: V_k(x) = x' P_k x.
+struct Riccati {
+  std::vector<D::FeedbackGain> K;  // u_k = -K_k x_k
+  D::StateMatrix P0;
+};
+Riccati riccati(const LqCost& c) {
+  const D::StateMatrix A = DoubleIntegrator::A();
+  const D::ControlMatrix B = DoubleIntegrator::B();
+  Riccati r;
+  r.K.resize(kSteps);
+  D::StateMatrix P = c.P;
+  for (int k = kSteps - 1; k >= 0; --k) {
+    const D::ControlHessian H = c.R + B.transpose() * P * B;
+    const D::FeedbackGain G = B.transpose() * P * A + c.S;
+    r.K[k] = H.ldlt().solve(G);
+    P = c.Q + A.transpose() * P * A - G.transpose() * r.K[k];
+    P = 0.5 * (P + P.transpose()).eval();
+  }
+  r.P0 = P;
+  return r;
+}
+
+Problem<2, 1> problem(const LqCost& cost) {
+  Problem<2, 1> p;
+  p.x0 = State(1.3, -0.4);
+  p.horizon = kSteps;
+  p.cost = &cost;
+  p.lower = Control(-1e6);  // the optimum's forces are O(1): never near the box
+  p.upper = Control(1e6);
+  return p;
+}
+
+// On an LQ problem the quadratic model is exact: a step is off only by what the
+// Levenberg-Marquardt mu (1e-6 at first) changes, about 1e-8 of the force here, and
+// the next step removes most of that. The default stopping test (a feedforward step
+// below 1e-7 of |u| + 1) would stop before that next step, so the tests ask for
+// 1e-13: the solve then ends at round-off, and 1e-9 (absolute, on costs of O(10) and
+// forces of O(1)) is a margin over it; a missing or wrongly signed cost term (lx, lux,
+// ...) or a wrong gain is off by O(0.1) or more.
+constexpr double kTolerance = 1e-9;
+
+IlqgOptions tight() {
+  IlqgOptions options;
+  options.gradient_tolerance = 1e-13;
+  return options;
+}
+
+void expect_lqr_optimum(const IlqgResult<2, 1>& r, const LqCost& cost, const Problem<2, 1>& p) {
+  const Riccati lqr = riccati(cost);
+  EXPECT_TRUE(is_converged(r.termination)) << to_string(r.termination);
+  EXPECT_NEAR(r.cost, p.x0.dot(lqr.P0 * p.x0), kTolerance);
+  State x = p.x0;
+  for (int k = 0; k < kSteps; ++k) {
+    const Control u = -lqr.K[k] * x;
+    ASSERT_NEAR(r.plan.controls[k][0], u[0], kTolerance) << "k = " << k;
+    ASSERT_NEAR((r.plan.gains[k] + lqr.K[k]).cwiseAbs().maxCoeff(), 0.0, kTolerance) << "k = " << k;
+    ASSERT_NEAR((r.plan.states[k] - x).cwiseAbs().maxCoeff(), 0.0, kTolerance) << "k = " << k;
+    x = DoubleIntegrator::A() * x + DoubleIntegrator::B() * u;
+  }
+}
+
+TEST(DoubleIntegrator, IlqgReachesTheRiccatiOptimum) {
+  DoubleIntegrator plant;
+  const LqCost cost;
+  const Problem<2, 1> p = problem(cost);
+  const IlqgResult<2, 1> r = solve_ilqg(plant, p, std::vector<Control>(kSteps, Control(0.25)), tight());
+  expect_lqr_optimum(r, cost, p);
+}
+
+// From a state guess that is no rollout (gaps everywhere), FDDP ends at the same optimum.
+TEST(DoubleIntegrator, FeasibilityDrivenSolveReachesTheRiccatiOptimum) {
+  DoubleIntegrator plant;
+  const LqCost cost;
+  const Problem<2, 1> p = problem(cost);
+  std::vector<State> guess(kSteps + 1);
+  for (int k = 0; k <= kSteps; ++k) guess[k] = State(2.0 - 0.05 * k, 0.7);
+  const IlqgResult<2, 1> r = solve_fddp(plant, p, guess, std::vector<Control>(kSteps, Control::Zero()), tight());
+  expect_lqr_optimum(r, cost, p);
+}
+
+// The reported cost is the cost interface's total on the returned trajectory.
+TEST(DoubleIntegrator, ReportedCostIsTheTrajectorysCost) {
+  DoubleIntegrator plant;
+  const LqCost cost;
+  const Problem<2, 1> p = problem(cost);
+  const IlqgResult<2, 1> r = solve_ilqg(plant, p, std::vector<Control>(kSteps, Control::Zero()));
+  EXPECT_NEAR(r.cost, cost.total(r.plan.states, r.plan.controls), 1e-12);
+  EXPECT_EQ(r.plan.states, rollout(plant, p.x0, r.plan.controls));
+}
+
+}  // namespace
+}  // namespace has::engine
