@@ -67,6 +67,12 @@ void write_certify_files(const CertifyOutcome& outcome, const std::string& folde
 void certify_scenario_file(const std::string& scenario_path, const std::string& folder,
                            bool single_start, std::ostream& out) {
   const Scenario scenario = load_scenario(scenario_path);
+  if (is_tracking(scenario)) {
+    throw ScenarioError(scenario_path + ": field \"" +
+                        (scenario.reference.kind != ReferenceKind::kConstant ? "reference" : "Wx_run") +
+                        "\": the certificate states eq. (19) without a running state term, so it "
+                        "cannot certify a tracking plan (hybrid-studio plan plans one)");
+  }
   ensure_output_folder(folder);  // before the solves, so a bad folder fails at once
   const ModelPtr m = load_scenario_model(scenario);
   EscapeOptions escape;

@@ -93,6 +93,14 @@ std::string plan_summary_json(const PlanOutcome& outcome) {
       {"starts", starts_json(outcome.result)},
       {"cost_history", best.cost_history},
       {"settings", nlohmann::json::parse(scenario_to_json(outcome.scenario))}};
+  if (outcome.problem.tracks()) {
+    const std::vector<State>& states = best.plan.states;
+    summary["tracking"] = {
+        {"reference", std::string(to_string(outcome.scenario.reference.kind))},
+        {"rms_theta_rad", tracking_rms(outcome.problem, states, kTheta)},
+        {"rms_omega_rad_s", tracking_rms(outcome.problem, states, kOmega)},
+        {"running_state_cost", tracking_cost(outcome.problem, states)}};
+  }
   check_finite_numbers(summary, "summary");
   return summary.dump(2) + "\n";
 }

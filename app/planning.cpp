@@ -107,6 +107,11 @@ OptimalControlProblem make_problem(const Scenario& scenario, const mjModel* m) {
   problem.cost.Wx = scenario.Wx;
   problem.cost.Wu = scenario.Wu;
   problem.cost.dt = scenario.dt;
+  // Tracking: the running term pulls towards the reference at every knot, and the
+  // terminal term towards its end (a moving reference has no other target).
+  problem.cost.Wx_run = scenario.Wx_run;
+  problem.cost.x_ref = reference_states(scenario.reference, scenario.x_des, scenario.dt, problem.horizon);
+  if (!problem.cost.x_ref.empty()) problem.cost.x_des = problem.cost.x_ref.back();
   problem.bounds = read_control_bounds(m);
   problem.actuators = scenario.actuators;
   return problem;

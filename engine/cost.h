@@ -13,6 +13,11 @@ namespace has::engine {
 template <int NX, int NU>
 struct KnotDerivatives {
   using D = Dims<NX, NU>;
+  // A cost may clear these where the terms are zero at the knot (eq. 19 has no state
+  // term): the solver then neither reads nor adds lx, lxx (state_terms) or lux
+  // (cross_terms), and the cost need not write them.
+  bool state_terms = true;
+  bool cross_terms = true;
   typename D::State lx;
   typename D::Control lu;
   typename D::StateMatrix lxx;
@@ -35,7 +40,8 @@ class Cost {
 
   virtual ~Cost() = default;
 
-  // l_k(x, u) at knot k in [0, N), and its derivatives written into *d (every field).
+  // l_k(x, u) at knot k in [0, N), and its derivatives written into *d (every field
+  // whose flag is set; lu and luu always).
   virtual double running(int k, const State& x, const Control& u) const = 0;
   virtual void running_derivatives(int k, const State& x, const Control& u,
                                    KnotDerivatives<NX, NU>* d) const = 0;

@@ -125,10 +125,15 @@ bool IlqgSolver<NX, NU>::backward_pass(ExpectedDecrease* expected) {
     const StateMatrix VxxA = Vxx * A;
     const ControlMatrix VxxB = Vxx * B;
     const Control Qu = l_k.lu + B.transpose() * Vx;
-    const State Qx = l_k.lx + A.transpose() * Vx;
-    const StateMatrix Qxx = l_k.lxx + A.transpose() * VxxA;
+    State Qx = A.transpose() * Vx;
+    StateMatrix Qxx = A.transpose() * VxxA;
     const ControlHessian Quu = l_k.luu + B.transpose() * VxxB;
-    const FeedbackGain Qux = l_k.lux + B.transpose() * VxxA;
+    FeedbackGain Qux = B.transpose() * VxxA;
+    if (l_k.state_terms) {
+      Qx += l_k.lx;
+      Qxx += l_k.lxx;
+    }
+    if (l_k.cross_terms) Qux += l_k.lux;
     // Regularised on the state side (V_xx + mu I), so the step shrinks evenly in all
     // directions: Q~uu = Quu + mu B'B, Q~ux = Qux + mu B'A.
     const ControlHessian Quu_reg = Quu + mu_ * (B.transpose() * B);

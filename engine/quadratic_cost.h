@@ -47,13 +47,11 @@ struct QuadraticCost final : Cost<NX, NU> {
                            KnotDerivatives<NX, NU>* d) const override {
     d->lu = 2.0 * dt * Wu.cwiseProduct(u);
     d->luu = (2.0 * dt * Wu).asDiagonal();
-    d->lux.setZero();
-    if (tracks()) {
+    d->cross_terms = false;
+    d->state_terms = tracks();
+    if (d->state_terms) {
       d->lx = 2.0 * dt * Wx_run.cwiseProduct(x - reference(k));
       d->lxx = (2.0 * dt * Wx_run).asDiagonal();
-    } else {
-      d->lx.setZero();
-      d->lxx.setZero();
     }
   }
   double terminal(const State& x) const override {

@@ -2,6 +2,7 @@
 # saves as its settings. nlohmann/json stays an implementation detail of the .cpp.
 add_library(has_scenario STATIC
   random_scenario.cpp
+  reference.cpp
   run_settings.cpp
   scenario.cpp
   scenario_json.cpp)

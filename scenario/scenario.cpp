@@ -54,7 +54,8 @@ std::string check_weights(const char* name, const Eigen::Matrix<double, N, 1>& w
 
 std::string check_numbers_finite(const Scenario& s) {
   for (auto problem : {check_finite("x0", s.x0), check_finite("x_des", s.x_des),
-                       check_finite("Wx", s.Wx), check_finite("Wu", s.Wu)}) {
+                       check_finite("Wx", s.Wx), check_finite("Wu", s.Wu),
+                       check_finite("Wx_run", s.Wx_run)}) {
     if (!problem.empty()) return problem;
   }
   if (!std::isfinite(s.horizon_s)) return field("horizon_s") + "is not finite";
@@ -149,10 +150,12 @@ Scenario paper_case(int which) {
 std::string check_scenario(const Scenario& s) {
   for (auto problem :
        {check_text_lengths(s), check_numbers_finite(s), check_weights("Wx", s.Wx),
-        check_weights("Wu", s.Wu), check_effort_weighted(s.Wu, s.actuators),
-        check_horizon(s.horizon_s, s.dt), check_state("x0", s.x0), check_state("x_des", s.x_des)}) {
+        check_weights("Wu", s.Wu), check_weights("Wx_run", s.Wx_run),
+        check_effort_weighted(s.Wu, s.actuators), check_horizon(s.horizon_s, s.dt),
+        check_state("x0", s.x0), check_state("x_des", s.x_des)}) {
     if (!problem.empty()) return problem;
   }
+  if (std::string problem = check_reference(s.reference, s.horizon_s, s.dt); !problem.empty()) return problem;
   if (std::string problem = check_run_settings(s.run); !problem.empty()) return problem;
   if (s.backend == Backend::kMujoco && s.scheme != DiscreteScheme::kMujocoEuler) {
     return field("scheme") + "\"" + std::string(to_string(s.scheme)) +
@@ -162,12 +165,17 @@ std::string check_scenario(const Scenario& s) {
   return {};
 }
 
+bool is_tracking(const Scenario& s) {
+  return (s.Wx_run.array() != 0.0).any() || s.reference.kind != ReferenceKind::kConstant;
+}
+
 bool same_scenario(const Scenario& a, const Scenario& b) {
   return a.name == b.name && a.model == b.model && same_bits(a.x0, b.x0) &&
          same_bits(a.x_des, b.x_des) && same_bits(a.Wx, b.Wx) && same_bits(a.Wu, b.Wu) &&
          same_bits(a.horizon_s, b.horizon_s) && same_bits(a.dt, b.dt) &&
          a.actuators == b.actuators && a.slack == b.slack && a.backend == b.backend &&
-         a.scheme == b.scheme && same_run_settings(a.run, b.run);
+         a.scheme == b.scheme && same_bits(a.Wx_run, b.Wx_run) &&
+         same_reference(a.reference, b.reference) && same_run_settings(a.run, b.run);
 }
 
 }  // namespace has

@@ -10,6 +10,7 @@
 #include "model/plant_parameters.h"
 #include "model/plant_types.h"
 #include "model/reference_dynamics.h"
+#include "scenario/reference.h"
 #include "scenario/run_settings.h"
 
 namespace has {
@@ -46,6 +47,10 @@ struct Scenario {
   State x_des = State::Zero();  // target state of the terminal cost
   State Wx = kDefaultWx;        // diagonal of the terminal weight, >= 0
   Control Wu = kDefaultWu;      // diagonal of the control weight (vv1, vv2, vm), >= 0
+  // Tracking: the running state weight's diagonal (0: eq. 19 as printed) and the
+  // reference it pulls towards at every knot (constant: x_des).
+  State Wx_run = State::Zero();
+  Reference reference;
   double horizon_s = 1.5;       // T in seconds; a whole multiple of dt
   double dt = 0.01;             // control and integration step in seconds
   ActuatorSet actuators = ActuatorSet::kHybrid;
@@ -68,6 +73,9 @@ Scenario paper_case(int which);
 // Empty when the scenario is one a planner can run and the parser would accept;
 // otherwise a message starting with the offending field, e.g. `field "dt": ...`.
 std::string check_scenario(const Scenario& s);
+
+// A tracking task: a running state weight or a reference that is not constant.
+bool is_tracking(const Scenario& s);
 
 // Every field equal, doubles bit for bit (so -0.0 differs from 0.0): what a file
 // round trip must preserve.

@@ -33,6 +33,8 @@ constexpr std::array kSlackLaws = {SlackLaw::kHard, SlackLaw::kSmooth};
 constexpr std::array kBackends = {Backend::kAnalytic, Backend::kMujoco};
 constexpr std::array kSchemes = {DiscreteScheme::kExplicitEuler, DiscreteScheme::kMujocoEuler};
 constexpr std::array kRunModes = {RunMode::kOpenLoop, RunMode::kFeedback, RunMode::kMpc};
+constexpr std::array kReferenceKinds = {ReferenceKind::kConstant, ReferenceKind::kSine,
+                                        ReferenceKind::kChirp, ReferenceKind::kCsv};
 constexpr std::array kDisturbanceKinds = {Disturbance::Kind::kNone, Disturbance::Kind::kImpulse,
                                           Disturbance::Kind::kStep};
 
@@ -44,6 +46,7 @@ std::string_view name_of(Backend v) { return to_string(v); }
 std::string_view name_of(DiscreteScheme v) { return to_string(v); }
 std::string_view name_of(RunMode v) { return to_string(v); }
 std::string_view name_of(Disturbance::Kind v) { return to_string(v); }
+std::string_view name_of(ReferenceKind v) { return to_string(v); }
 
 const std::string& read_string(const Json& v) {
   if (!v.is_string()) throw BadValue(std::string("expected a string, got ") + v.type_name());
@@ -113,6 +116,8 @@ Json write_string(const std::string& text) {
 }
 
 Disturbance read_disturbance(const Json& v);
+Reference read_reference(const Json& v);
+Json write_reference(const Reference& r);
 
 // "plant": {"alpha": 80.0, ...}: names and values are checked by check_run_settings.
 std::vector<std::pair<std::string, double>> read_plant(const Json& v) {
@@ -154,7 +159,7 @@ struct Field {
 };
 
 // The schema, in file order.
-const std::array<Field, 21> kFields = {{
+const std::array<Field, 23> kFields = {{
     {"name", [](const Json& v, Scenario* s) { s->name = read_string(v); },
      [](const Scenario& s) { return write_string(s.name); }},
     {"model", [](const Json& v, Scenario* s) { s->model = read_string(v); },
@@ -179,6 +184,10 @@ const std::array<Field, 21> kFields = {{
      [](const Scenario& s) { return write_enum(s.backend); }},
     {"scheme", [](const Json& v, Scenario* s) { s->scheme = read_enum(v, kSchemes); },
      [](const Scenario& s) { return write_enum(s.scheme); }},
+    {"Wx_run", [](const Json& v, Scenario* s) { s->Wx_run = read_vector<kStateDim>(v); },
+     [](const Scenario& s) { return write_vector(s.Wx_run); }},
+    {"reference", [](const Json& v, Scenario* s) { s->reference = read_reference(v); },
+     [](const Scenario& s) { return write_reference(s.reference); }},
     {"run_mode", [](const Json& v, Scenario* s) { s->run.mode = read_enum(v, kRunModes); },
      [](const Scenario& s) { return write_enum(s.run.mode); }},
     {"duration_s", [](const Json& v, Scenario* s) { s->run.duration_s = read_number(v); },
@@ -217,6 +226,99 @@ Disturbance read_disturbance(const Json& v) {
     else throw BadValue("unknown key \"" + key + "\"; known keys: kind, time_s, torque, duration_s");
   }
   return d;
+}
+
+
+// The keys of each kind besides "kind", required ones first; `required` of them must be there.
+struct ReferenceKeys {
+  std::vector<const char*> keys;
+  std::size_t required;
+};
+ReferenceKeys reference_keys(ReferenceKind kind) {
+  switch (kind) {
+    case ReferenceKind::kConstant: return {{}, 0};
+    case ReferenceKind::kSine: return {{"amplitude", "frequency_hz", "offset"}, 2};
+    case ReferenceKind::kChirp: return {{"amplitude", "f0_hz", "f1_hz"}, 3};
+    case ReferenceKind::kCsv: return {{"path"}, 1};
+  }
+  return {{}, 0};
+}
+
+std::string list_keys(const ReferenceKeys& keys) {
+  std::string out = "kind";
+  for (const char* k : keys.keys) out += std::string(", ") + k;
+  return out;
+}
+
+// "reference": {"kind": "sine", "amplitude": 0.3, "frequency_hz": 1, "offset": -0.5}.
+// "kind" is required; each kind takes its own keys only (a chirp's f0_hz on a sine is
+// refused by name), the required ones must be there; a CSV is read here.
+Reference read_reference(const Json& v) {
+  expect_object(v, "kind and the kind's parameters, e.g. {\"kind\": \"constant\"}");
+  if (!v.contains("kind")) throw BadValue("\"kind\" is missing; one of \"constant\", \"sine\", \"chirp\", \"csv\"");
+  Reference r;
+  try {
+    r.kind = read_enum(v.at("kind"), kReferenceKinds);
+  } catch (const BadValue& e) {
+    throw BadValue(std::string("\"kind\": ") + e.what());
+  }
+  const ReferenceKeys keys = reference_keys(r.kind);
+  const std::string kind(name_of(r.kind));
+  for (const auto& item : v.items()) {
+    const std::string& key = item.key();
+    if (key == "kind") continue;
+    if (std::find(keys.keys.begin(), keys.keys.end(), key) == keys.keys.end()) {
+      throw BadValue("key \"" + key + "\" is not one of kind \"" + kind + "\"; its keys: " + list_keys(keys));
+    }
+    try {
+      if (key == "path") r.path = read_string(item.value());
+      else {
+        const double x = read_number(item.value());
+        if (key == "amplitude") r.amplitude = x;
+        else if (key == "frequency_hz") r.frequency_hz = x;
+        else if (key == "offset") r.offset = x;
+        else if (key == "f0_hz") r.f0_hz = x;
+        else r.f1_hz = x;
+      }
+    } catch (const BadValue& e) {
+      throw BadValue("\"" + key + "\": " + e.what());
+    }
+  }
+  for (std::size_t k = 0; k < keys.required; ++k) {
+    if (!v.contains(keys.keys[k])) {
+      throw BadValue("kind \"" + kind + "\" needs \"" + keys.keys[k] + "\" (its keys: " + list_keys(keys) + ")");
+    }
+  }
+  if (r.kind == ReferenceKind::kCsv) {
+    constexpr std::size_t kMaxPathBytes = 4096;  // as the "model" path (scenario.cpp)
+    if (r.path.size() > kMaxPathBytes) throw BadValue("\"path\" is longer than 4096 bytes");
+    try {
+      r.samples = std::make_shared<const ReferenceSamples>(read_reference_samples(r.path));
+    } catch (const std::runtime_error& e) {
+      throw BadValue(std::string("\"path\": ") + e.what());
+    }
+  }
+  return r;
+}
+
+Json write_reference(const Reference& r) {
+  Json out = Json::object();
+  out["kind"] = write_enum(r.kind);
+  switch (r.kind) {
+    case ReferenceKind::kConstant: break;
+    case ReferenceKind::kSine:
+      out["amplitude"] = r.amplitude;
+      out["frequency_hz"] = r.frequency_hz;
+      out["offset"] = r.offset;
+      break;
+    case ReferenceKind::kChirp:
+      out["amplitude"] = r.amplitude;
+      out["f0_hz"] = r.f0_hz;
+      out["f1_hz"] = r.f1_hz;
+      break;
+    case ReferenceKind::kCsv: out["path"] = write_string(r.path); break;
+  }
+  return out;
 }
 
 std::string known_keys() {
@@ -284,6 +386,9 @@ void read_field(const std::string& key, const Json& value, const std::string& so
 std::string to_json_text(const Scenario& s, const std::string& who) {
   Json doc = Json::object();
   for (const Field& f : kFields) {
+    // A point-to-point scenario is saved as before tracking existed (the defaults).
+    const std::string_view key = f.key;
+    if ((key == "Wx_run" || key == "reference") && !is_tracking(s)) continue;
     try {
       doc[f.key] = f.write(s);
     } catch (const BadValue& e) {
