@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -13,6 +15,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kMaxOmega = 100.0;  // rad/s, the range of x0 and x_des (scenario.cpp)
+constexpr std::uintmax_t kMaxCsvBytes = 16u << 20;
 
 std::string field() { return "field \"reference\": "; }
 
@@ -92,6 +95,14 @@ std::string_view to_string(ReferenceKind kind) {
 }
 
 ReferenceSamples read_reference_samples(const std::string& path) {
+  // Only a regular file of bounded size: a FIFO or /dev/zero would never end.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw std::runtime_error(path + ": cannot open the reference CSV (not a regular file)");
+  }
+  if (std::filesystem::file_size(path, error) > kMaxCsvBytes) {
+    throw std::runtime_error(path + ": the reference CSV is larger than 16 MiB");
+  }
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the reference CSV");
   std::string line;

@@ -191,6 +191,9 @@ TEST(ScenarioReference, BadCsvFilesAreRefusedNamingTheProblem) {
   EXPECT_NE(refusal(with_reference(R"({"kind": "csv", "path": "/nonexistent/ref.csv"})"))
                 .find(R"(field "reference": "path": /nonexistent/ref.csv: cannot open)"),
             std::string::npos);
+  // A device that never ends is refused before it is read.
+  EXPECT_NE(refusal(with_reference(R"({"kind": "csv", "path": "/dev/zero"})")).find("not a regular file"),
+            std::string::npos);
 }
 
 // The shipped gait profile is a valid reference over its one stride, inside the
