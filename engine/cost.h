@@ -49,8 +49,9 @@ class Cost {
   virtual double terminal(const State& x) const = 0;
   virtual void terminal_derivatives(const State& x, TerminalDerivatives<NX, NU>* d) const = 0;
 
-  // J of a trajectory: N + 1 states, N controls.
-  double total(const std::vector<State>& states, const std::vector<Control>& controls) const {
+  // J of a trajectory: N + 1 states, N controls. Virtual so that a cost can sum its
+  // knots without a virtual call per knot (the line search calls this per trial).
+  virtual double total(const std::vector<State>& states, const std::vector<Control>& controls) const {
     double v = terminal(states.back());
     for (int k = 0; k < static_cast<int>(controls.size()); ++k) v += running(k, states[k], controls[k]);
     return v;

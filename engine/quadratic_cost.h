@@ -54,6 +54,14 @@ struct QuadraticCost final : Cost<NX, NU> {
       d->lxx = (2.0 * dt * Wx_run).asDiagonal();
     }
   }
+  double total(const std::vector<State>& states, const std::vector<Control>& controls) const override {
+    double v = terminal(states.back());
+    const bool tracking = tracks();
+    for (int k = 0; k < static_cast<int>(controls.size()); ++k) {
+      v += control_term(controls[k]) + (tracking ? tracking_term(k, states[k]) : 0.0);
+    }
+    return v;
+  }
   double terminal(const State& x) const override {
     const State e = x_des - x;
     return e.dot(Wx.cwiseProduct(e));
