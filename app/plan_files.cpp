@@ -77,7 +77,7 @@ std::string plan_summary_json(const PlanOutcome& outcome) {
   const ControlTotals totals = control_totals(best.plan.controls);
   const QuadraticCost& cost = outcome.problem.cost;
   double control_cost = 0.0;
-  for (const Control& u : best.plan.controls) control_cost += cost.running(u);
+  for (const Control& u : best.plan.controls) control_cost += cost.control_term(u);
   nlohmann::json summary = {
       {"cost", best.cost},
       {"terminal_cost", cost.terminal(best.plan.states.back())},
@@ -95,6 +95,14 @@ std::string plan_summary_json(const PlanOutcome& outcome) {
       {"cost_history", best.cost_history},
       {"spectra", spectra_summary(outcome_spectra(outcome))},
       {"settings", nlohmann::json::parse(scenario_to_json(outcome.scenario))}};
+  if (outcome.problem.tracks()) {
+    const std::vector<State>& states = best.plan.states;
+    summary["tracking"] = {
+        {"reference", std::string(to_string(outcome.scenario.reference.kind))},
+        {"rms_theta_rad", tracking_rms(outcome.problem, states, kTheta)},
+        {"rms_omega_rad_s", tracking_rms(outcome.problem, states, kOmega)},
+        {"running_state_cost", tracking_cost(outcome.problem, states)}};
+  }
   check_finite_numbers(summary, "summary");
   return summary.dump(2) + "\n";
 }

@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "app/plan_spectra.h"
-#include "engine/planner_thread.h"
+#include "ankle/planner_thread.h"
 
 namespace has::studio {
 
