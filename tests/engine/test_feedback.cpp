@@ -137,7 +137,7 @@ TEST(FeedbackUnderMismatch, NominalPlantReproducesThePlanWithOrWithoutFeedback) 
 // With the gains of an mu = 0 pass at the same trajectory the feedback corrects a 20%
 // Lp error 300 to 200000 times (measured with a copy of the backward pass run at mu = 0);
 // with the returned ones only 20 to 140 times.
-// Disabled until engine/ilqg.cpp computes the policy's gains without the solver's mu.
+// This failed until engine/ilqg.cpp computed the policy's gains without the solver's mu.
 TEST(HardLawPlan, FeedbackCorrectsPressureDynamicsErrorsAsTheLqGainsDo) {
   for (const auto& [x0, set] : {Params{kCase2, ActuatorSet::kHybrid}, Params{kCase1, ActuatorSet::kPneumaticOnly}}) {
     const OptimalControlProblem problem = test::paper_problem(x0, set);

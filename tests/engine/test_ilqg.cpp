@@ -178,7 +178,7 @@ TEST(Ilqg, UnsetCancelFlagChangesNothing) {
 // unchecked, the gains become NaN, and the NaN feedforward is reused as the next box
 // QP's warm start, so every later pass fails until mu_max: kNoDescent, which
 // is_converged() accepts, at cost 8.66 (with Wu_vm = 1e-4 the same solve reaches 3.6e-5).
-// Disabled until engine/ilqg.cpp checks that factorisation (and discards a non-finite
+// This failed until engine/ilqg.cpp checked that factorisation (and discarded a non-finite
 // feedforward).
 TEST(Ilqg, ZeroWeightOnAnEnabledControlIsSolved) {
   for (const Control& Wu : {Control(0.1, 0.1, 0.0), Control(0.0, 0.0, 1e-4)}) {
