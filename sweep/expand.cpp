@@ -1,9 +1,12 @@
 #include "sweep/expand.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <regex>
+#include <optional>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -24,17 +27,39 @@ bool is_table_parameter(const std::string& name) {
 
 Json json_of(const AxisValue& v) { return v.is_text ? Json(v.text) : Json(v.number); }
 
+// A vector element "key[digits]" (key an identifier), split; nullopt for any other name.
+// Parsed by hand: std::regex trips GCC 12's -Wmaybe-uninitialized under the sanitizers.
+struct VectorElement {
+  std::string key, index_text;
+  std::size_t index = 0;
+};
+std::optional<VectorElement> vector_element(const std::string& name) {
+  const std::size_t open = name.find('[');
+  if (open == 0 || open == std::string::npos || name.back() != ']') return std::nullopt;
+  VectorElement e{name.substr(0, open), name.substr(open + 1, name.size() - open - 2), 0};
+  auto identifier = [](char c, bool first) {
+    return c == '_' || std::isalpha(static_cast<unsigned char>(c)) ||
+           (!first && std::isdigit(static_cast<unsigned char>(c)));
+  };
+  for (std::size_t i = 0; i < e.key.size(); ++i)
+    if (!identifier(e.key[i], i == 0)) return std::nullopt;
+  if (e.index_text.empty()) return std::nullopt;
+  for (char c : e.index_text)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return std::nullopt;
+  // Longer than 9 digits is past any vector of a scenario: kept out of range, not parsed.
+  e.index = e.index_text.size() > 9 ? SIZE_MAX : std::stoul(e.index_text);
+  return e;
+}
+
 // Sets axis `name` to `value` in the scenario JSON `s`; empty, or why the name is not
 // one a scenario has (the value itself is judged by the scenario parser).
 std::string set_axis(Json& s, const std::string& name, const AxisValue& value) {
-  static const std::regex element(R"(([A-Za-z_][A-Za-z_0-9]*)\[(\d+)\])");
-  std::smatch match;
-  if (std::regex_match(name, match, element)) {
-    const std::string key = match[1];
+  if (const std::optional<VectorElement> element = vector_element(name)) {
+    const std::string& key = element->key;
     if (!s.contains(key) || !s[key].is_array()) return "\"" + key + "\" is not a vector of the scenario";
-    const std::size_t index = std::stoul(match[2]);
+    const std::size_t index = element->index;
     if (index >= s[key].size())
-      return "index " + match[2].str() + " outside \"" + key + "\" (size " + std::to_string(s[key].size()) + ")";
+      return "index " + element->index_text + " outside \"" + key + "\" (size " + std::to_string(s[key].size()) + ")";
     s[key][index] = json_of(value);
     return {};
   }
