@@ -127,6 +127,13 @@ TEST(SweepManifestErrors, AnUnknownAxisIsRefusedByName) {
   const std::string why = refusal(R"("axes": {"dt": {"values": [0.01]}, "kii": {"values": [1, 2]}})");
   EXPECT_NE(why.find("m.json: axis \"kii\": unknown"), std::string::npos) << why;
   EXPECT_NE(refusal(R"("axes": {"Wu[3]": {"values": [1]}})").find("axis \"Wu[3]\""), std::string::npos);
+  // Vector elements are parsed by hand (sweep/expand.cpp): the index past the end, one of
+  // twenty digits, an index that is not a number and a key that is no identifier.
+  EXPECT_NE(refusal(R"("axes": {"Wu[3]": {"values": [1]}})").find("index 3 outside"), std::string::npos);
+  EXPECT_NE(refusal(R"("axes": {"x0[12345678901234567890]": {"values": [1]}})").find("outside \"x0\""),
+            std::string::npos);
+  EXPECT_NE(refusal(R"("axes": {"Wu[a]": {"values": [1]}})").find("axis \"Wu[a]\""), std::string::npos);
+  EXPECT_NE(refusal(R"("axes": {"2u[0]": {"values": [1]}})").find("axis \"2u[0]\""), std::string::npos);
   EXPECT_NE(refusal(R"("axes": {"plant.speed": {"values": [1]}})").find("axis \"plant.speed\""), std::string::npos);
   EXPECT_NE(refusal(R"("axes": {"name": {"values": ["a"]}})").find("axis \"name\""), std::string::npos);
 }
