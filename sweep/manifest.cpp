@@ -31,7 +31,8 @@ struct Context {
 void only_keys(const Context& c, const std::string& where, const Json& object,
                std::initializer_list<const char*> keys) {
   if (!object.is_object()) c.fail(where, std::string("expected an object, got ") + object.type_name());
-  for (const auto& [key, value] : object.items()) {
+  for (const auto& item : object.items()) {
+    const std::string& key = item.key();  // not a structured binding: clang 14 cannot capture one
     if (std::find_if(keys.begin(), keys.end(), [&](const char* k) { return key == k; }) == keys.end()) {
       std::string known;
       for (const char* k : keys) known += std::string(known.empty() ? "" : ", ") + k;

@@ -176,7 +176,7 @@ TEST(SweepCommand, AKilledSweepResumesWhereItStopped) {
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(fs::exists(dir / "results" / "c0000" / "summary.json"));
-  char name[8];
+  char name[16];  // room for any int, so -Wformat-truncation (an error in the ASan build) holds
   std::size_t complete = 0;
   for (int k = 0; k < 12; ++k) {
     std::snprintf(name, sizeof name, "c%04d", k);
