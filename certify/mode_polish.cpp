@@ -6,7 +6,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "model/muscle.h"
+#include "model/string_margins.h"
 
 namespace has {
 namespace {
@@ -20,8 +20,7 @@ struct FlipRun {
 };
 
 double margin_of(const PlantParameters& p, int muscle, const State& x) {
-  const double length = (muscle == 0 ? 1.0 : -1.0) * p.r * x[kTheta];
-  return string_margin(p, x[muscle == 0 ? kP1 : kP2], length);
+  return string_margins(p, x)[muscle];
 }
 
 // Rows of the schedule (ipopt_solve.h) at their bound with a non-zero multiplier: the

@@ -4,8 +4,9 @@
 #include <IpIpoptData.hpp>
 
 #include <algorithm>
+#include <array>
 
-#include "model/muscle.h"
+#include "model/string_margins.h"
 #include "model/step_second_derivatives.h"
 
 namespace has {
@@ -181,10 +182,9 @@ bool TranscriptionNlp::eval_g(Ipopt::Index /*n*/, const Ipopt::Number* z, bool /
     Eigen::Map<State>(g + k * kStateDim) = state_at(z, k + 1) - next;
   }
   for (int k = 1; k < horizon_ && mode_rows() > 0; ++k) {
-    const State x = state_at(z, k);
-    const double theta_length = plant_.r * x[kTheta];  // muscle 1's side; -r theta for 2
-    g[horizon_ * kStateDim + 2 * (k - 1)] = string_margin(plant_, x[kP1], theta_length);
-    g[horizon_ * kStateDim + 2 * (k - 1) + 1] = string_margin(plant_, x[kP2], -theta_length);
+    const std::array<double, 2> margins = string_margins(plant_, state_at(z, k));
+    g[horizon_ * kStateDim + 2 * (k - 1)] = margins[0];
+    g[horizon_ * kStateDim + 2 * (k - 1) + 1] = margins[1];
   }
   return true;
 }

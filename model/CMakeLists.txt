@@ -7,7 +7,8 @@ add_library(has_model STATIC
   muscle.cpp
   plant_parameters.cpp
   reference_dynamics.cpp
-  step_second_derivatives.cpp)
+  step_second_derivatives.cpp
+  string_margins.cpp)
 target_include_directories(has_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(has_model PUBLIC mujoco::mujoco Eigen3::Eigen)
 target_compile_definitions(has_model PRIVATE HAS_ASSET_DIR="${HAS_ASSET_DIR}")

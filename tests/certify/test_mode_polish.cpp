@@ -3,13 +3,14 @@
 // Case 2 pneumatic-only cost from a poor plan.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
 #include "certify/certificate.h"
 #include "certify/mode_polish.h"
-#include "model/muscle.h"
+#include "model/string_margins.h"
 #include "paper_transcription.h"
 
 namespace has {
@@ -69,8 +70,7 @@ TEST(ModeSchedule, ASolveUnderAScheduleIsAHardLawTrajectoryOfIt) {
   ASSERT_TRUE(solution.success) << solution.status;
   for (int k = 1; k < problem.horizon; ++k) {
     const State& x = solution.point.states[k];
-    const double margins[2] = {string_margin(problem.plant, x[kP1], problem.plant.r * x[kTheta]),
-                               string_margin(problem.plant, x[kP2], -problem.plant.r * x[kTheta])};
+    const std::array<double, 2> margins = string_margins(problem.plant, x);
     for (int i = 0; i < 2; ++i) {
       if (modes.taut[k][i]) {
         EXPECT_GE(margins[i], kModeMargin - 1e-8 - 1e-10) << "knot " << k << " muscle " << i;

@@ -3,6 +3,7 @@
 // and ILQG through either reaches the same optimal cost from the same start.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -10,7 +11,7 @@
 #include "ankle/analytic_dynamics.h"
 #include "ankle/ilqg.h"
 #include "ankle/mujoco_dynamics.h"
-#include "model/muscle.h"
+#include "model/string_margins.h"
 #include "paper_problem.h"
 
 namespace has {
@@ -29,9 +30,8 @@ std::vector<State> states_away_from_the_switch() {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   while (states.size() < 25) {
     const State x(1.2 * u(rng), 2.0 * u(rng), 0.5 + 0.5 * u(rng), 0.5 + 0.5 * u(rng), u(rng));
-    const double m1 = string_margin(p, x[kP1], p.r * x[kTheta]);
-    const double m2 = string_margin(p, x[kP2], -p.r * x[kTheta]);
-    if (std::abs(m1) > 0.05 && std::abs(m2) > 0.05) states.push_back(x);
+    const std::array<double, 2> m = string_margins(p, x);
+    if (std::abs(m[0]) > 0.05 && std::abs(m[1]) > 0.05) states.push_back(x);
   }
   return states;
 }

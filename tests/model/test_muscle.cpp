@@ -1,10 +1,13 @@
 // The muscle force of eq. (2) and the slack-string flag, against the equations.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "model/muscle.h"
 #include "model/reference_dynamics.h"
+#include "model/string_margins.h"
+#include "distinct_plant.h"
 
 namespace has {
 namespace {
@@ -110,6 +113,25 @@ TEST(ContinuousDynamics, MatchesEquationsOneToSeven) {
   EXPECT_NEAR(f[kP1], (-p.Rp * 0.6 + 0.25) / p.Lp, 1e-15);
   EXPECT_NEAR(f[kP2], (-p.Rp * 0.2 + 0.75) / p.Lp, 1e-15);
   EXPECT_NEAR(f[kCurrent], (-p.Rm * 0.5 + p.vc - 0.5) / p.Lm, 1e-12);
+}
+
+// string_margins: the state-level margins the certificate constrains. Hand-computed on
+// the distinct plant (L0 keps = 0.2867, r = 0.52), where a swapped sign (muscle 2 on
+// +r theta), swapped pressures (P2 for muscle 1) or a dropped L0 change the numbers.
+// The branch states put each string on each side of taut.
+TEST(StringMargins, AreL0KepsPMinusAndPlusRThetaPerMuscle) {
+  const PlantParameters p = test::distinct_parameters();
+  const double l0_keps = p.L0 * p.keps;
+  for (const State& x : test::branch_states()) {
+    const std::array<double, 2> m = string_margins(p, x);
+    EXPECT_NEAR(m[0], l0_keps * x[kP1] - p.r * x[kTheta], 1e-15);
+    EXPECT_NEAR(m[1], l0_keps * x[kP2] + p.r * x[kTheta], 1e-15);
+  }
+  // The second branch state: string 1 slack (0.2867 * 0.1 - 0.52 * 0.4 = -0.1793), string
+  // 2 taut (0.2867 * 0.7 + 0.208 = 0.4087).
+  const std::array<double, 2> m = string_margins(p, test::branch_states()[1]);
+  EXPECT_NEAR(m[0], -0.179330, 1e-6);
+  EXPECT_NEAR(m[1], 0.408690, 1e-6);
 }
 
 }  // namespace

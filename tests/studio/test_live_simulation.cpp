@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <memory>
 
 #include "app/planning.h"
@@ -43,6 +44,24 @@ struct Fixture {
   }
 };
 
+// A live simulation of the fixture's plan with its own MPC planner, the lines every
+// test below opens with. start() is false when the fixture's plan did not arrive.
+struct StartedTrial {
+  Fixture f;
+  PlannerThread mpc;
+  LiveSimulation sim{&mpc};
+
+  explicit StartedTrial(RunMode mode) : f(mode) {}
+  // `adjust`, when given, edits the fixture's setup before the start.
+  bool start(const std::function<void(TrialSetup*)>& adjust = nullptr) {
+    if (!f.plan) return false;
+    TrialSetup setup = f.setup();
+    if (adjust) adjust(&setup);
+    sim.start(setup);
+    return true;
+  }
+};
+
 // Runs the trial in lockstep to `steps`, blocking on the MPC planner as a headless
 // driver does.
 void run_lockstep(LiveSimulation& sim, PlannerThread& mpc, int steps) {
@@ -57,15 +76,13 @@ void run_lockstep(LiveSimulation& sim, PlannerThread& mpc, int steps) {
 class LockstepTrial : public ::testing::TestWithParam<RunMode> {};
 
 TEST_P(LockstepTrial, EqualsRunClosedLoopStepForStep) {
-  Fixture f(GetParam());
-  ASSERT_TRUE(f.plan) << "the plan did not arrive";
-  const ClosedLoopResult expected = f.reference();
+  StartedTrial t(GetParam());
+  ASSERT_TRUE(t.start()) << "the plan did not arrive";
+  LiveSimulation& sim = t.sim;
+  const ClosedLoopResult expected = t.f.reference();
   ASSERT_EQ(expected.steps.size(), 80u) << "0.8 s at dt 0.01, beyond the 0.5 s horizon";
 
-  PlannerThread mpc;
-  LiveSimulation sim(&mpc);
-  sim.start(f.setup());
-  run_lockstep(sim, mpc, static_cast<int>(expected.steps.size()));
+  run_lockstep(sim, t.mpc, static_cast<int>(expected.steps.size()));
   ASSERT_EQ(sim.history().size(), expected.steps.size());
   for (std::size_t k = 0; k < expected.steps.size(); ++k) {
     const ExecutedStep& a = sim.history()[k];
@@ -87,13 +104,9 @@ INSTANTIATE_TEST_SUITE_P(Modes, LockstepTrial,
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 TEST(LiveSimulation, RealTimeMpcPostsOnlyWhenTheLastRequestIsAnswered) {
-  Fixture f(RunMode::kMpc);
-  ASSERT_TRUE(f.plan);
-  PlannerThread mpc;
-  LiveSimulation sim(&mpc);
-  TrialSetup setup = f.setup();
-  setup.replan_every = 1;
-  sim.start(setup);
+  StartedTrial t(RunMode::kMpc);
+  ASSERT_TRUE(t.start([](TrialSetup* setup) { setup->replan_every = 1; }));
+  LiveSimulation& sim = t.sim;
   for (int k = 0; k < 60; ++k) {
     ASSERT_EQ(sim.advance(sim.dt(), 1), 1);
     // At most one request is ever outstanding: a latest-wins planner would otherwise
@@ -101,15 +114,13 @@ TEST(LiveSimulation, RealTimeMpcPostsOnlyWhenTheLastRequestIsAnswered) {
     EXPECT_LE(sim.mpc_stats().requests, sim.mpc_stats().replans + 1) << k;
   }
   EXPECT_GE(sim.mpc_stats().requests, 1);
-  EXPECT_EQ(mpc.superseded_count(), 0u) << "a request was posted over an unanswered one";
+  EXPECT_EQ(t.mpc.superseded_count(), 0u) << "a request was posted over an unanswered one";
 }
 
 TEST(LiveSimulation, AdvanceCarriesTheRemainderAndCapsTheSteps) {
-  Fixture f(RunMode::kFeedback);
-  ASSERT_TRUE(f.plan);
-  PlannerThread mpc;
-  LiveSimulation sim(&mpc);
-  sim.start(f.setup());
+  StartedTrial t(RunMode::kFeedback);
+  ASSERT_TRUE(t.start());
+  LiveSimulation& sim = t.sim;
   EXPECT_EQ(sim.advance(0.015, 100), 1);  // 1.5 steps: one now, half a step owed
   EXPECT_EQ(sim.advance(0.005, 100), 1);  // the owed half completes the second
   EXPECT_EQ(sim.step_index(), 2);
@@ -118,18 +129,16 @@ TEST(LiveSimulation, AdvanceCarriesTheRemainderAndCapsTheSteps) {
   sim.restart();
   EXPECT_EQ(sim.step_index(), 0);
   EXPECT_TRUE(sim.history().empty());
-  EXPECT_EQ(sim.state(), f.plan->request.problem.x0);
+  EXPECT_EQ(sim.state(), t.f.plan->request.problem.x0);
 }
 
 // A trial longer than the cap keeps the newest steps, contiguous and in order, and
 // never more than kHistoryCap of them: unbounded growth, or trimming the newest end,
 // fails here.
 TEST(LiveSimulation, HistoryKeepsTheNewestStepsUpToItsCap) {
-  Fixture f(RunMode::kFeedback);
-  ASSERT_TRUE(f.plan);
-  PlannerThread mpc;
-  LiveSimulation sim(&mpc);
-  sim.start(f.setup());
+  StartedTrial t(RunMode::kFeedback);
+  ASSERT_TRUE(t.start());
+  LiveSimulation& sim = t.sim;
   const int steps = static_cast<int>(LiveSimulation::kHistoryCap + LiveSimulation::kHistoryCap / 3);
   std::size_t largest = 0;
   while (sim.step_index() < steps) {
@@ -147,13 +156,9 @@ TEST(LiveSimulation, HistoryKeepsTheNewestStepsUpToItsCap) {
 }
 
 TEST(LiveSimulation, PushAddsTheTorqueForItsDuration) {
-  Fixture f(RunMode::kOpenLoop);
-  ASSERT_TRUE(f.plan);
-  PlannerThread mpc;
-  LiveSimulation sim(&mpc);
-  TrialSetup setup = f.setup();
-  setup.disturbance = {};
-  sim.start(setup);
+  StartedTrial t(RunMode::kOpenLoop);
+  ASSERT_TRUE(t.start([](TrialSetup* setup) { setup->disturbance = {}; }));
+  LiveSimulation& sim = t.sim;
   sim.advance_lockstep(5);
   sim.push(2.5, 0.03);
   sim.advance_lockstep(5);
