@@ -12,6 +12,7 @@
 
 namespace has {
 
+using engine::AcceptedStep;
 using engine::IlqgOptions;
 using engine::IlqgTermination;
 using engine::IlqgTiming;

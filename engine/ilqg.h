@@ -57,11 +57,20 @@ struct IlqgTiming {
   double line_search_ms = 0.0;  // forward passes
 };
 
+// One accepted line-search step: what the Armijo rule judged. The cost it reached is
+// the matching entry of cost_history (the one after it).
+struct AcceptedStep {
+  double alpha = 1.0;
+  double predicted = 0.0;  // the quadratic model's decrease at alpha
+  bool feasible = true;    // taken from a rollout (not from FDDP's gapped guess)
+};
+
 template <int NX, int NU>
 struct IlqgResult {
   Trajectory<NX, NU> plan;                   // final trajectory with the gains of a backward pass at it
   double cost = 0.0;
   std::vector<double> cost_history;   // cost of the initial rollout, then of each accepted iteration
+  std::vector<AcceptedStep> accepted_steps;  // one per accepted iteration, in order
   int iterations = 0;                 // backward passes that led to a line search
   IlqgTermination termination = IlqgTermination::kMaxIterations;
   double solve_ms = 0.0;

@@ -83,6 +83,7 @@ class IlqgSolver {
   // and the forward pass keeps (1 - alpha) of each gap; a full step closes them all.
   bool feasible_ = true;
   double accepted_alpha_ = 1.0;
+  double accepted_predicted_ = 0.0;
   std::vector<State> gaps_;
   std::vector<State> trial_next_;  // F(x~_k, u~_k) of the last forward pass
   std::vector<State> Vx_;
@@ -235,10 +236,12 @@ bool IlqgSolver<NX, NU>::line_search(const ExpectedDecrease& expected, double* n
     forward_pass(alpha, &trial_states_, &trial_controls_);
     if (!all_finite(trial_states_)) continue;
     const double cost = cost_.total(trial_states_, trial_controls_);
-    accepted = acceptable(result_.cost - cost, predicted_decrease(expected, alpha));
+    const double predicted = predicted_decrease(expected, alpha);
+    accepted = acceptable(result_.cost - cost, predicted);
     if (accepted) {
       *new_cost = cost;
       accepted_alpha_ = alpha;
+      accepted_predicted_ = predicted;
     }
   }
   result_.timing.line_search_ms += ms_since(start);
@@ -376,6 +379,7 @@ IlqgResult<NX, NU> IlqgSolver<NX, NU>::solve(const std::vector<Control>& initial
     plan.controls.swap(trial_controls_);
     result_.cost = new_cost;
     result_.cost_history.push_back(new_cost);
+    result_.accepted_steps.push_back({accepted_alpha_, accepted_predicted_, was_feasible});
     decrease_mu();
     need_derivatives = true;
     if (options_.on_iteration) options_.on_iteration(result_.iterations, new_cost);

@@ -151,5 +151,26 @@ TEST(DoubleIntegrator, ReportedCostIsTheTrajectorysCost) {
   EXPECT_EQ(r.plan.states, rollout(plant, p.x0, r.plan.controls));
 }
 
+// The line search's prediction (engine/ilqg_solver.h predicted_decrease) is the quadratic
+// model's decrease, and on an LQ problem that model is the cost itself: the first full
+// step must lower the cost by exactly what was predicted, up to the Levenberg-Marquardt
+// mu (1e-6 on a Q_uu of O(1), so a relative 1e-5 is a margin over it). A predicted
+// decrease with the wrong sign of its quadratic term, or without its one half, is off
+// by a factor of two or more; the Armijo rule judges every step by this number.
+TEST(DoubleIntegrator, AFullStepLowersTheCostByThePredictedDecrease) {
+  DoubleIntegrator plant;
+  const LqCost cost;
+  const Problem<2, 1> p = problem(cost);
+  const IlqgResult<2, 1> r = solve_ilqg(plant, p, std::vector<Control>(kSteps, Control(0.25)), tight());
+  ASSERT_GE(r.accepted_steps.size(), 1u);
+  ASSERT_EQ(r.accepted_steps.size() + 1, r.cost_history.size());
+  const AcceptedStep& first = r.accepted_steps.front();
+  EXPECT_EQ(first.alpha, 1.0) << "an exact model needs no backtracking";
+  EXPECT_TRUE(first.feasible);
+  const double decrease = r.cost_history[0] - r.cost_history[1];
+  ASSERT_GT(decrease, 0.0);
+  EXPECT_NEAR(first.predicted, decrease, 1e-5 * decrease);
+}
+
 }  // namespace
 }  // namespace has::engine

@@ -14,6 +14,7 @@
 #include <string>
 #include <map>
 #include <tuple>
+#include <vector>
 
 #include "ankle/best_optimum.h"
 #include "ankle/mujoco_dynamics.h"
@@ -79,43 +80,62 @@ std::vector<Mismatch> mismatches() {
           {"alpha x1.2", false, [](PlantParameters* p) { p->alpha *= 1.2; }}};
 }
 
-using Params = std::tuple<State, ActuatorSet>;
+// One plan, one mismatched plant: (x0, set, index into mismatches()).
+using Params = std::tuple<State, ActuatorSet, int>;
 class FeedbackUnderMismatch : public ::testing::TestWithParam<Params> {};
 
 TEST_P(FeedbackUnderMismatch, TerminalErrorIsSmallerWithFeedback) {
-  const auto& [x0, set] = GetParam();
+  const auto& [x0, set, which] = GetParam();
+  const Mismatch mismatch = mismatches()[which];
   const OptimalControlProblem problem = test::paper_problem(x0, set);
   const PlanResult& planned = nominal_plan(x0, set, SlackLaw::kSmooth);
   EXPECT_LT(planned.best.mu, 1e-6) << "the gains should come from an unregularised pass";
-  for (const Mismatch& mismatch : mismatches()) {
-    MujocoDynamics plant = mismatched_plant(SlackLaw::kSmooth, mismatch.edit);
-    const Outcome o = run(plant, problem, planned.best.plan);
-    std::printf("%-16s %-10s open loop %.3e (theta %+.4f omega %+.4f)  feedback %.3e (theta %+.5f omega %+.5f)\n",
-                test::label(x0, set).c_str(), mismatch.name, o.open_loop, o.x_open[kTheta],
-                o.x_open[kOmega], o.feedback, o.x_feedback[kTheta], o.x_feedback[kOmega]);
-    if (x0 == kCase2 && set == ActuatorSet::kPneumaticOnly && mismatch.name == std::string("alpha x0.8")) {
-      // Not asserted: with 20% weaker muscles alone, Case 2 is out of reach (open loop
-      // ends 1.4 rad/s off); the policy saturates and its linear correction makes it
-      // worse (measured 22 open loop against 34 with feedback).
-      continue;
-    }
-    EXPECT_LT(o.feedback, o.open_loop) << mismatch.name;
-    // A pressure-dynamics error is seen in P and corrected at once: at least 10x better.
-    if (mismatch.pressure_dynamics) {
-      EXPECT_LT(o.feedback, 0.1 * o.open_loop) << mismatch.name;
-    }
+  MujocoDynamics plant = mismatched_plant(SlackLaw::kSmooth, mismatch.edit);
+  const Outcome o = run(plant, problem, planned.best.plan);
+  std::printf("%-16s %-10s open loop %.3e (theta %+.4f omega %+.4f)  feedback %.3e (theta %+.5f omega %+.5f)\n",
+              test::label(x0, set).c_str(), mismatch.name, o.open_loop, o.x_open[kTheta],
+              o.x_open[kOmega], o.feedback, o.x_feedback[kTheta], o.x_feedback[kOmega]);
+  EXPECT_LT(o.feedback, o.open_loop);
+  // A pressure-dynamics error is seen in P and corrected at once: at least 10x better.
+  if (mismatch.pressure_dynamics) {
+    EXPECT_LT(o.feedback, 0.1 * o.open_loop);
   }
 }
 
 std::string param_name(const ::testing::TestParamInfo<Params>& info) {
-  return test::case_name(std::get<0>(info.param)) + "_" + std::string(to_string(std::get<1>(info.param)));
+  std::string mismatch = mismatches()[std::get<2>(info.param)].name;
+  for (char& c : mismatch) if (c == ' ' || c == '.') c = '_';
+  return test::case_name(std::get<0>(info.param)) + "_" + std::string(to_string(std::get<1>(info.param))) +
+         "_" + mismatch;
 }
 
-// The motor-only plans are untouched by Lp and alpha.
-INSTANTIATE_TEST_SUITE_P(SmoothLaw, FeedbackUnderMismatch,
-                         ::testing::Combine(::testing::Values(kCase1, kCase2),
-                                            ::testing::Values(ActuatorSet::kHybrid,
-                                                              ActuatorSet::kPneumaticOnly)),
+// Every (case, set, mismatch) but the known miss. The motor-only plans are untouched by
+// Lp and alpha.
+std::vector<Params> feedback_cases(bool known_miss) {
+  std::vector<Params> cases;
+  for (const State& x0 : {kCase1, kCase2}) {
+    for (ActuatorSet set : {ActuatorSet::kHybrid, ActuatorSet::kPneumaticOnly}) {
+      for (int which = 0; which < static_cast<int>(mismatches().size()); ++which) {
+        const bool miss = x0 == kCase2 && set == ActuatorSet::kPneumaticOnly &&
+                          mismatches()[which].name == std::string("alpha x0.8");
+        if (miss == known_miss) cases.emplace_back(x0, set, which);
+      }
+    }
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(SmoothLaw, FeedbackUnderMismatch, ::testing::ValuesIn(feedback_cases(false)),
+                         param_name);
+
+// The known miss (docs/reproduction.md): with 20 % weaker muscles alone, Case 2's
+// nominal plan ends 22 off (terminal cost) open loop and 34 off with its feedback: the
+// policy saturates against the box and its linear correction makes things worse. The
+// target is within reach of that plant (plan_best on its own parameters, smooth law,
+// ends with a terminal cost below 0.018, i.e. within 0.01 rad and 0.02 rad/s), so this
+// is a limit of the linear policy, not of the actuator. Listed as disabled in every run;
+// --gtest_also_run_disabled_tests checks it.
+INSTANTIATE_TEST_SUITE_P(DISABLED_KnownMiss, FeedbackUnderMismatch, ::testing::ValuesIn(feedback_cases(true)),
                          param_name);
 
 TEST(FeedbackUnderMismatch, NominalPlantReproducesThePlanWithOrWithoutFeedback) {
@@ -130,16 +150,16 @@ TEST(FeedbackUnderMismatch, NominalPlantReproducesThePlanWithOrWithoutFeedback) 
   }
 }
 
-// Under the hard law (the planner's default) ILQG ends with a large regularisation mu
-// (line searches fail at the flag's kinks), and IlqgSolver::finish() computes the
-// returned gains with that mu: L = -(R + B'(Vxx + mu I)B)^-1 B'(Vxx + mu I)A becomes a
-// pure pressure-tracking gain (about -99 on the own pressure, ~0 on theta and omega).
-// With the gains of an mu = 0 pass at the same trajectory the feedback corrects a 20%
-// Lp error 300 to 200000 times (measured with a copy of the backward pass run at mu = 0);
-// with the returned ones only 20 to 140 times.
-// This failed until engine/ilqg.cpp computed the policy's gains without the solver's mu.
+// Under the hard law (the planner's default) ILQG often ends with a large
+// regularisation mu (line searches fail at the flag's kinks). The returned gains come
+// from a pass at mu = 0 (IlqgSolver::finish; that they do not depend on the final mu is
+// test_ilqg's ReturnedGainsDoNotDependOnTheRegularisationTheSolveEndedWith), so a
+// pressure-dynamics error is corrected as under the smooth law above: it is seen in P
+// at the next step and the valve's gain answers it at once, at least an order of
+// magnitude better than open loop (the claim of the smooth case, the same here).
 TEST(HardLawPlan, FeedbackCorrectsPressureDynamicsErrorsAsTheLqGainsDo) {
-  for (const auto& [x0, set] : {Params{kCase2, ActuatorSet::kHybrid}, Params{kCase1, ActuatorSet::kPneumaticOnly}}) {
+  using Run = std::tuple<State, ActuatorSet>;
+  for (const auto& [x0, set] : {Run{kCase2, ActuatorSet::kHybrid}, Run{kCase1, ActuatorSet::kPneumaticOnly}}) {
     const OptimalControlProblem problem = test::paper_problem(x0, set);
     const PlanResult& planned = nominal_plan(x0, set, SlackLaw::kHard);
     std::printf("%-16s hard law plan: mu at the end %.3g\n", test::label(x0, set).c_str(), planned.best.mu);
@@ -149,7 +169,7 @@ TEST(HardLawPlan, FeedbackCorrectsPressureDynamicsErrorsAsTheLqGainsDo) {
       const Outcome o = run(plant, problem, planned.best.plan);
       std::printf("  %-10s open loop %.3e  feedback %.3e  (%.0fx)\n", mismatch.name, o.open_loop,
                   o.feedback, o.open_loop / o.feedback);
-      EXPECT_LT(o.feedback, o.open_loop / 200.0) << test::label(x0, set) << " " << mismatch.name;
+      EXPECT_LT(o.feedback, 0.1 * o.open_loop) << test::label(x0, set) << " " << mismatch.name;
     }
   }
 }

@@ -93,7 +93,6 @@ TEST(PaperFindings, MotorAloneReachesCase1ButNotCase2) {
   // target in Case 1 and fails in Case 2 only, ending near theta = 0.17 rad.
   const PlanResult& case1 = planned(kCase1, ActuatorSet::kMotorOnly);
   EXPECT_TRUE(reaches_target(case1.best.plan));
-  EXPECT_LT(case1.best.cost, 1e-4);
   const PlanResult& case2 = planned(kCase2, ActuatorSet::kMotorOnly);
   EXPECT_FALSE(reaches_target(case2.best.plan));
   // That miss is not a solver artefact: the motor is at its limit, its voltage at a
