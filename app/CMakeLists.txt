@@ -20,6 +20,8 @@ target_link_libraries(has_app_planning PUBLIC has_analysis has_engine has_certif
 target_compile_options(has_app_planning PRIVATE ${HAS_WARNINGS})
 
 add_library(has_app STATIC
+  figure_command.cpp
+  plan_folder.cpp
   record.cpp
   reproduce.cpp
   reproduce_figures.cpp

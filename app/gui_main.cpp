@@ -6,6 +6,7 @@
 //   hybrid-studio record SCENARIO.json --out FILE.mp4      a video of the plan run on the plant
 //   hybrid-studio screenshot SCENARIO.json --out FILE.png  a still of the scene
 //   hybrid-studio studio [SETTINGS.json] [--script FILE] [--headless]  the interactive studio
+//   hybrid-studio figure PLAN_DIR [--out FILE.png]  a plan folder's tracking figure
 // Every failure prints one line naming the problem and exits non-zero.
 #include <CLI/CLI.hpp>
 
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/figure_command.h"
 #include "app/gui_handoff.h"
 #include "app/record.h"
 #include "app/reproduce.h"
@@ -109,6 +111,12 @@ int main(int argc, char** argv) {
   merge->add_option("--color", merge_colour, "The axis that colours the Pareto front (default: the first)");
   merge->add_option("--heat", merge_heat, "The two axes of the heat map, X,Y (default: the first two)");
 
+  std::string figure_dir, figure_out;
+  CLI::App* figure = app.add_subcommand("figure", std::string(help_of("figure")));
+  figure->add_option("folder", figure_dir, "A plan folder (plan --out, a sweep's results/NAME, a reproduce run)")
+      ->required();
+  figure->add_option("--out", figure_out, "Output image (.png); default: FOLDER/tracking.png");
+
   CLI11_PARSE(app, argc, argv);
   if (*studio && print_keys) {
     std::fputs(has::studio::bindings_markdown().c_str(), stdout);
@@ -141,6 +149,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*merge) return merge_command(merge_dir, merge_colour, merge_heat);
+    if (*figure) {
+      std::printf("wrote %s\n", has::draw_plan_figure(figure_dir, figure_out).c_str());
+      return 0;
+    }
     if (*reproduce) {
       if (studies) has::run_studies(reproduce_out, std::cout);
       else has::reproduce_paper(reproduce_out, std::cout);

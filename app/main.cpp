@@ -1,8 +1,10 @@
 // hybrid-studio: the command line of Hybrid Actuator Studio.
-//   hybrid-studio plan SCENARIO.json --out DIR   one problem: DIR/summary.json, DIR/trajectory.csv
+//   hybrid-studio plan SCENARIO.json --out DIR   one problem: DIR/summary.json, DIR/trajectory.csv,
+//        DIR/spectra.csv, and for a tracking scenario DIR/tracking.png (drawn by
+//        `hybrid-studio figure DIR` in a child process; exit 3 when only it failed)
 //   hybrid-studio certify SCENARIO.json --out DIR   the plan checked by IPOPT (app/certify_command.h)
 //   hybrid-studio sweep MANIFEST.json --out DIR [--emit local|parallel|slurm]   a study (sweep/)
-//   hybrid-studio reproduce | record | screenshot | studio | merge ...
+//   hybrid-studio reproduce | record | screenshot | studio | merge | figure ...
 //        the commands that draw: handed to hybrid-studio-gui beside this executable
 //        (app/gui_handoff.h), so this one links no GL and no plotting library.
 // Every failure prints one line naming the problem and exits non-zero.
@@ -55,8 +57,24 @@ class TerminalProgress {
   double next_s_ = 1.0;
 };
 
+// Exit status of a plan whose files are written but whose tracking figure is not.
+constexpr int kPlanWithoutFigure = 3;
+
+// The tracking figure, drawn from the written folder by hybrid-studio-gui, so that this
+// process links no plotting library. The plan's files are already whole and of one
+// plan; a failure here leaves them as they are (and no figure: the swap took any old one).
+int draw_figure(const std::string& out) {
+  const std::string why = has::run_gui_child({"figure", out});
+  if (why.empty()) return 0;
+  std::fprintf(stderr,
+               "hybrid-studio: error: the plan is written to %s (summary.json, trajectory.csv, spectra.csv), "
+               "but not its tracking figure: %s; draw it with `hybrid-studio figure %s`, or plan with --no-figure\n",
+               out.c_str(), why.c_str(), out.c_str());
+  return kPlanWithoutFigure;
+}
+
 int plan_command(const std::string& scenario_path, const std::string& out, bool single_start,
-                 double budget_s) {
+                 double budget_s, bool no_figure) {
   const has::Scenario scenario = has::load_scenario(scenario_path);
   const has::ModelPtr m = has::load_scenario_model(scenario);
   has::ensure_plan_folder(out);  // before the solve, so a bad folder fails at once
@@ -78,7 +96,8 @@ int plan_command(const std::string& scenario_path, const std::string& out, bool 
               outcome.result.budget_exhausted ? "; the time budget ended the search" : "",
               outcome.result.best_start.c_str(), totals.Um, totals.Ua, outcome.result.total_ms,
               out.c_str());
-  return 0;
+  if (!has::is_tracking(scenario) || no_figure) return 0;
+  return draw_figure(out);
 }
 
 struct SweepOptions {
@@ -139,6 +158,9 @@ int main(int argc, char** argv) {
   plan->add_option("--out", plan_out, "Output folder")->required();
   plan->add_flag("--single-start", single_start,
                  "One ILQG solve from zero controls, without the escape from poor optima");
+  bool no_figure = false;
+  plan->add_flag("--no-figure", no_figure,
+                 "Do not draw a tracking scenario's figure (tracking.png; `hybrid-studio figure DIR` draws it later)");
   double budget_s = 120.0;
   plan->add_option("--budget", budget_s,
                    "Wall-clock budget in seconds (default 120): when it ends the search, the best plan "
@@ -171,7 +193,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*plan) return plan_command(scenario_path, plan_out, single_start, budget_s);
+    if (*plan) return plan_command(scenario_path, plan_out, single_start, budget_s, no_figure);
     if (*sweep) return sweep_command(sweep_options);
     if (*certify) {
       has::certify_scenario_file(certify_scenario, certify_out, certify_single_start, std::cout);

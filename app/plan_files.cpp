@@ -41,6 +41,15 @@ int winning_iterations(const PlanResult& result) {
 }
 
 const std::vector<std::string> kPlanFileNames = {"summary.json", "trajectory.csv", "spectra.csv"};
+// Drawn from the three by `hybrid-studio figure`: it may stand in the folder, and a new
+// plan takes it away with the old set it was drawn from.
+const std::vector<std::string> kDerivedFileNames = {std::string(kPlanFigureName)};
+
+std::vector<std::string> allowed_names() {
+  std::vector<std::string> names = kPlanFileNames;
+  names.insert(names.end(), kDerivedFileNames.begin(), kDerivedFileNames.end());
+  return names;
+}
 
 // nlohmann writes NaN and inf as null, which reads back as something else: a summary
 // that holds one is refused, naming the key, rather than written.
@@ -66,10 +75,11 @@ void check_finite_numbers(const nlohmann::json& j, const std::string& where) {
 
 void ensure_plan_folder(const std::string& folder) {
   ensure_output_folder(folder);
-  if (const auto foreign = files::foreign_entries(folder, kPlanFileNames); !foreign.empty())
+  if (const auto foreign = files::foreign_entries(folder, allowed_names()); !foreign.empty())
     throw OutputError("cannot write the plan into " + folder + ": it holds \"" + foreign.front() +
                       "\"; a plan folder holds only summary.json, trajectory.csv and spectra.csv, "
-                      "which are replaced together, so give the plan a folder of its own");
+                      "which are replaced together, and their figure " + std::string(kPlanFigureName) +
+                      ", so give the plan a folder of its own");
 }
 
 std::string plan_summary_json(const PlanOutcome& outcome) {
@@ -109,7 +119,8 @@ std::string plan_summary_json(const PlanOutcome& outcome) {
 
 std::string planned_trajectory_csv(const std::vector<State>& states,
                                    const std::vector<Control>& controls, double dt,
-                                   const PlantParameters& parameters) {
+                                   const PlantParameters& parameters,
+                                   const ReferenceColumns* reference) {
   std::vector<TrajectoryRow> rows;
   const int horizon = static_cast<int>(controls.size());
   for (int k = 0; k <= horizon; ++k) {
@@ -118,13 +129,23 @@ std::string planned_trajectory_csv(const std::vector<State>& states,
     if (k < horizon) row.u = controls[k];
     rows.push_back(row);
   }
-  return trajectory_csv(rows, false);
+  return trajectory_csv(rows, false, reference);
 }
 
 std::string plan_trajectory_csv(const PlanOutcome& outcome) {
   const Trajectory& plan = outcome.result.best.plan;
-  return planned_trajectory_csv(plan.states, plan.controls, outcome.scenario.dt,
-                                outcome.parameters);
+  if (!outcome.problem.tracks())
+    return planned_trajectory_csv(plan.states, plan.controls, outcome.scenario.dt, outcome.parameters);
+  // The reference the running cost pulled towards, knot by knot (x_des where the
+  // reference is constant).
+  ReferenceColumns reference;
+  for (std::size_t k = 0; k < plan.states.size(); ++k) {
+    const State& r = outcome.problem.cost.reference(static_cast<int>(k));
+    reference.theta.push_back(r[kTheta]);
+    reference.omega.push_back(r[kOmega]);
+  }
+  return planned_trajectory_csv(plan.states, plan.controls, outcome.scenario.dt, outcome.parameters,
+                                &reference);
 }
 
 PlanSpectra outcome_spectra(const PlanOutcome& outcome) {
@@ -142,7 +163,7 @@ void write_plan_files(const PlanOutcome& outcome, const std::string& folder) {
       {kPlanFileNames[1], plan_trajectory_csv(outcome)},
       {kPlanFileNames[2], plan_spectra_csv(outcome)}};
   try {
-    files::replace_folder_files(folder, plan_files);
+    files::replace_folder_files(folder, plan_files, kDerivedFileNames);
   } catch (const files::FileError& e) {
     throw_output_error(folder, e);
   }

@@ -66,8 +66,9 @@ std::vector<std::string> foreign_entries(const std::string& folder,
   return out;
 }
 
-void replace_folder_files(const std::string& folder, const std::vector<NamedContent>& files) {
-  std::vector<std::string> names;
+void replace_folder_files(const std::string& folder, const std::vector<NamedContent>& files,
+                          const std::vector<std::string>& derived) {
+  std::vector<std::string> names = derived;
   for (const auto& file : files) names.push_back(file.first);
   if (const auto foreign = foreign_entries(folder, names); !foreign.empty())
     throw FileError(folder, "holds \"" + foreign.front() + "\", which replacing it would take away",

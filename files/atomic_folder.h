@@ -24,7 +24,9 @@ std::vector<std::string> foreign_entries(const std::string& folder,
 
 // Replaces the folder by one holding exactly `files`. Throws FileError, and then the
 // folder is untouched. Refuses (FileError, ENOTEMPTY) when the folder holds anything
-// else, which the swap would take away.
-void replace_folder_files(const std::string& folder, const std::vector<NamedContent>& files);
+// else, which the swap would take away, except the names in `derived`: files made
+// from the old set (a plan's figure), which must go with it rather than outlive it.
+void replace_folder_files(const std::string& folder, const std::vector<NamedContent>& files,
+                          const std::vector<std::string>& derived = {});
 
 }  // namespace has::files

@@ -78,7 +78,9 @@ std::vector<Job> make_jobs(const Expansion& expansion, const PlanOptions& plan) 
       j.args = {"record", "cases/" + c.name + ".json", "--out", "results/" + c.name + "/run.mp4"};
       j.done_file = "results/" + c.name + "/run.csv";
     } else {
-      j.args = {"plan", "cases/" + c.name + ".json", "--out", "results/" + c.name};
+      // No figure per job: a sweep starts thousands of plans, each would start the
+      // drawing executable; `hybrid-studio figure results/NAME` draws the ones wanted.
+      j.args = {"plan", "cases/" + c.name + ".json", "--out", "results/" + c.name, "--no-figure"};
       if (plan.single_start) j.args.push_back("--single-start");
       char budget[32];
       std::snprintf(budget, sizeof budget, "%.17g", plan.budget_s);

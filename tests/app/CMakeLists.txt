@@ -6,6 +6,7 @@
 has_add_test(test_app
   test_certify_command.cpp
   test_output_files.cpp
+  test_plan_figure.cpp
   test_plan_files.cpp
   test_record_command.cpp
   test_studio_command.cpp

@@ -35,6 +35,7 @@ using test::write_text;
 using test::Exited;
 using test::quoted;
 using test::studio;
+using test::png_size;
 
 const std::string kDataDir = HAS_APP_DATA_DIR;
 
@@ -355,23 +356,6 @@ TEST(StudioArguments, MissingRequiredArgumentsExitNonZeroNamingThem) {
         << c.arguments << ": expected " << c.expected << " in: " << run.err;
   }
   EXPECT_FALSE(fs::exists(out));
-}
-
-// {width, height} from the IHDR chunk of a whole PNG file, or {-1, -1}.
-std::pair<long, long> png_size(const std::string& path) {
-  const std::string png = read_text(path);
-  const std::string signature = "\x89PNG\r\n\x1a\n";
-  const std::string end = std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12);
-  if (png.size() < 33 + end.size() || png.compare(0, 8, signature) != 0 ||
-      png.compare(12, 4, "IHDR") != 0 || png.compare(png.size() - 12, 12, end) != 0) {
-    return {-1, -1};
-  }
-  const auto be32 = [&](std::size_t at) {
-    long v = 0;
-    for (std::size_t k = 0; k < 4; ++k) v = v * 256 + static_cast<unsigned char>(png[at + k]);
-    return v;
-  };
-  return {be32(16), be32(20)};
 }
 
 // The lines of a markdown file that are table rows, split into trimmed cells.

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace has::test {
@@ -75,6 +76,23 @@ inline std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines = split(text, '\n');
   if (!lines.empty() && lines.back().empty()) lines.pop_back();
   return lines;
+}
+
+// {width, height} from the IHDR chunk of a whole PNG file, or {-1, -1}.
+inline std::pair<long, long> png_size(const std::string& path) {
+  const std::string png = read_text(path);
+  const std::string signature = "\x89PNG\r\n\x1a\n";
+  const std::string end = std::string("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  if (png.size() < 33 + end.size() || png.compare(0, 8, signature) != 0 ||
+      png.compare(12, 4, "IHDR") != 0 || png.compare(png.size() - 12, 12, end) != 0) {
+    return {-1, -1};
+  }
+  const auto be32 = [&](std::size_t at) {
+    long v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = v * 256 + static_cast<unsigned char>(png[at + k]);
+    return v;
+  };
+  return {be32(16), be32(20)};
 }
 
 inline const char* kCsvHeader = "t,theta,omega,P1,P2,i,vv1,vv2,vm,tau_a,tau_m,h1,h2";

@@ -179,6 +179,21 @@ TEST_F(AtomicFiles, AFolderHoldingOtherFilesIsNotReplaced) {
   EXPECT_EQ(listing(folder), std::vector<std::string>{"notes.txt"});
 }
 
+// A file derived from the old set (a plan's figure) goes away with it, so it never
+// stands beside a set it was not drawn from; any other file still stops the swap.
+// Catches a derived file outliving the swap, or `derived` letting anything through.
+TEST_F(AtomicFiles, ADerivedFileGoesWithTheOldSet) {
+  const fs::path folder = dir_ / "plan";
+  replace_folder_files(folder.string(), {{"a.json", "old a\n"}});
+  write_text(folder / "figure.png", "drawn from old a\n");
+  replace_folder_files(folder.string(), {{"a.json", "new a\n"}}, {"figure.png"});
+  EXPECT_EQ(listing(folder), std::vector<std::string>{"a.json"});
+  EXPECT_EQ(read_text(folder / "a.json"), "new a\n");
+  write_text(folder / "notes.txt", "mine\n");
+  EXPECT_THROW(replace_folder_files(folder.string(), {{"a.json", "x"}}, {"figure.png"}), FileError);
+  EXPECT_EQ(read_text(folder / "notes.txt"), "mine\n");
+}
+
 // A symlink to the plan folder stays a symlink: the folder it names is replaced.
 TEST_F(AtomicFiles, ASymlinkToTheFolderIsFollowed) {
   const fs::path real = dir_ / "real", link = dir_ / "link";
