@@ -27,7 +27,9 @@ add_library(has_app STATIC
   reproduce_figures.cpp
   studies.cpp
   sweep_figures.cpp
-  tracking_figure.cpp)
+  tracking_figure.cpp
+  tracking_study.cpp
+  tracking_study_figure.cpp)
 target_include_directories(has_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(has_app PUBLIC has_app_planning has_sweep has_analysis has_engine has_certify has_sim has_scenario has_plot has_render nlohmann_json::nlohmann_json PRIVATE has_files)
 target_compile_options(has_app PRIVATE ${HAS_WARNINGS})

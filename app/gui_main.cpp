@@ -3,6 +3,7 @@
 // `hybrid-studio record|screenshot|studio|reproduce|merge ...` execs this with the same
 // arguments; it can also be run directly.
 //   hybrid-studio reproduce --out DIR            the paper's six runs, Table III, Fig. 3, Fig. 4
+//   hybrid-studio reproduce --study tracking --out DIR   the sine-tracking study (docs/tracking.md)
 //   hybrid-studio record SCENARIO.json --out FILE.mp4      a video of the plan run on the plant
 //   hybrid-studio screenshot SCENARIO.json --out FILE.png  a still of the scene
 //   hybrid-studio studio [SETTINGS.json] [--script FILE] [--headless]  the interactive studio
@@ -19,6 +20,7 @@
 #include "app/record.h"
 #include "app/reproduce.h"
 #include "app/studies.h"
+#include "app/tracking_study.h"
 #include "app/studio/key_bindings.h"
 #include "app/studio/studio_main.h"
 #include "app/output_files.h"
@@ -80,8 +82,15 @@ int main(int argc, char** argv) {
   CLI::App* reproduce = app.add_subcommand("reproduce", std::string(help_of("reproduce")));
   reproduce->add_option("--out", reproduce_out, "Output folder")->required();
   bool studies = false;
-  reproduce->add_flag("--studies", studies,
-                      "Run the studies of assets/sweeps/ (design, robustness) instead of the paper's runs");
+  CLI::Option* studies_flag = reproduce->add_flag(
+      "--studies", studies, "Run the studies of assets/sweeps/ (design, robustness) instead of the paper's runs");
+  std::string study;
+  reproduce
+      ->add_option("--study", study,
+                   "Run one study instead of the paper's runs: tracking (sines from 0.2 to 5 Hz, the three "
+                   "actuator sets; docs/tracking.md)")
+      ->check(CLI::IsMember({"tracking"}))
+      ->excludes(studies_flag);
 
   std::string record_scenario, record_out;
   CLI::App* record = app.add_subcommand("record", std::string(help_of("record")));
@@ -155,6 +164,7 @@ int main(int argc, char** argv) {
     }
     if (*reproduce) {
       if (studies) has::run_studies(reproduce_out, std::cout);
+      else if (study == "tracking") has::reproduce_tracking_study(has::default_tracking_study(), reproduce_out, std::cout);
       else has::reproduce_paper(reproduce_out, std::cout);
       return 0;
     }
