@@ -149,3 +149,25 @@ TEST_F(TrackingStudyTest, WritesWholeFilesThatAgreeWithThePlans) {
 
 }  // namespace
 }  // namespace has
+
+namespace has {
+namespace {
+
+// `reproduce --study NAME` knows one study; an unknown one, or one asked for beside
+// --studies, is refused naming the option before any folder is made. Catches an
+// unknown name falling through to the paper's runs.
+TEST(TrackingStudyCommand, AnUnknownOrConflictingStudyIsRefusedNamingTheOption) {
+  test::TempFolder tmp;
+  const std::string out = tmp / "out";
+  const test::Exited unknown = test::studio("reproduce --study nonsense --out " + test::quoted(out), tmp);
+  EXPECT_NE(unknown.exit_code, 0);
+  EXPECT_NE(unknown.exit_code, -1) << "crashed";
+  EXPECT_NE(unknown.err.find("--study: nonsense"), std::string::npos) << unknown.err;
+  const test::Exited both = test::studio("reproduce --studies --study tracking --out " + test::quoted(out), tmp);
+  EXPECT_NE(both.exit_code, 0);
+  EXPECT_NE(both.err.find("--studies excludes --study"), std::string::npos) << both.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace has
