@@ -20,12 +20,16 @@ target_link_libraries(has_app_planning PUBLIC has_analysis has_engine has_certif
 target_compile_options(has_app_planning PRIVATE ${HAS_WARNINGS})
 
 add_library(has_app STATIC
+  figure_command.cpp
+  plan_folder.cpp
   record.cpp
   reproduce.cpp
   reproduce_figures.cpp
   studies.cpp
   sweep_figures.cpp
-  tracking_figure.cpp)
+  tracking_figure.cpp
+  tracking_study.cpp
+  tracking_study_figure.cpp)
 target_include_directories(has_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(has_app PUBLIC has_app_planning has_sweep has_analysis has_engine has_certify has_sim has_scenario has_plot has_render nlohmann_json::nlohmann_json PRIVATE has_files)
 target_compile_options(has_app PRIVATE ${HAS_WARNINGS})

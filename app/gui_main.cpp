@@ -3,9 +3,11 @@
 // `hybrid-studio record|screenshot|studio|reproduce|merge ...` execs this with the same
 // arguments; it can also be run directly.
 //   hybrid-studio reproduce --out DIR            the paper's six runs, Table III, Fig. 3, Fig. 4
+//   hybrid-studio reproduce --study tracking --out DIR   the sine-tracking study (docs/tracking.md)
 //   hybrid-studio record SCENARIO.json --out FILE.mp4      a video of the plan run on the plant
 //   hybrid-studio screenshot SCENARIO.json --out FILE.png  a still of the scene
 //   hybrid-studio studio [SETTINGS.json] [--script FILE] [--headless]  the interactive studio
+//   hybrid-studio figure PLAN_DIR [--out FILE.png]  a plan folder's tracking figure
 // Every failure prints one line naming the problem and exits non-zero.
 #include <CLI/CLI.hpp>
 
@@ -13,10 +15,12 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/figure_command.h"
 #include "app/gui_handoff.h"
 #include "app/record.h"
 #include "app/reproduce.h"
 #include "app/studies.h"
+#include "app/tracking_study.h"
 #include "app/studio/key_bindings.h"
 #include "app/studio/studio_main.h"
 #include "app/output_files.h"
@@ -78,8 +82,15 @@ int main(int argc, char** argv) {
   CLI::App* reproduce = app.add_subcommand("reproduce", std::string(help_of("reproduce")));
   reproduce->add_option("--out", reproduce_out, "Output folder")->required();
   bool studies = false;
-  reproduce->add_flag("--studies", studies,
-                      "Run the studies of assets/sweeps/ (design, robustness) instead of the paper's runs");
+  CLI::Option* studies_flag = reproduce->add_flag(
+      "--studies", studies, "Run the studies of assets/sweeps/ (design, robustness) instead of the paper's runs");
+  std::string study;
+  reproduce
+      ->add_option("--study", study,
+                   "Run one study instead of the paper's runs: tracking (sines from 0.2 to 5 Hz, the three "
+                   "actuator sets; docs/tracking.md)")
+      ->check(CLI::IsMember({"tracking"}))
+      ->excludes(studies_flag);
 
   std::string record_scenario, record_out;
   CLI::App* record = app.add_subcommand("record", std::string(help_of("record")));
@@ -108,6 +119,12 @@ int main(int argc, char** argv) {
   merge->add_option("folder", merge_dir, "The sweep folder (hybrid-studio sweep --out)")->required();
   merge->add_option("--color", merge_colour, "The axis that colours the Pareto front (default: the first)");
   merge->add_option("--heat", merge_heat, "The two axes of the heat map, X,Y (default: the first two)");
+
+  std::string figure_dir, figure_out;
+  CLI::App* figure = app.add_subcommand("figure", std::string(help_of("figure")));
+  figure->add_option("folder", figure_dir, "A plan folder (plan --out, a sweep's results/NAME, a reproduce run)")
+      ->required();
+  figure->add_option("--out", figure_out, "Output image (.png); default: FOLDER/tracking.png");
 
   CLI11_PARSE(app, argc, argv);
   if (*studio && print_keys) {
@@ -141,8 +158,13 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*merge) return merge_command(merge_dir, merge_colour, merge_heat);
+    if (*figure) {
+      std::printf("wrote %s\n", has::draw_plan_figure(figure_dir, figure_out).c_str());
+      return 0;
+    }
     if (*reproduce) {
       if (studies) has::run_studies(reproduce_out, std::cout);
+      else if (study == "tracking") has::reproduce_tracking_study(has::default_tracking_study(), reproduce_out, std::cout);
       else has::reproduce_paper(reproduce_out, std::cout);
       return 0;
     }
