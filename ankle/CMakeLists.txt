@@ -9,6 +9,8 @@ add_library(has_ankle STATIC
   mujoco_dynamics.cpp
   planner_thread.cpp
   problem.cpp
+  scheduled_dynamics.cpp
+  schedule_polish.cpp
   trajectory.cpp)
 target_include_directories(has_ankle PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(has_ankle PUBLIC has_engine has_model)

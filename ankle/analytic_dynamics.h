@@ -17,6 +17,7 @@ class AnalyticDynamics final : public DynamicsModel {
   std::unique_ptr<DynamicsModel> clone_model() const override;
 
   const PlantParameters& parameters() const { return params_; }
+  DiscreteScheme scheme() const { return scheme_; }
 
  private:
   PlantParameters params_;

@@ -7,6 +7,8 @@
 #include <memory>
 #include <mutex>
 
+#include "ankle/analytic_dynamics.h"
+
 namespace has {
 namespace {
 
@@ -208,6 +210,36 @@ PlanResult single_start(const DynamicsModel& dynamics, const OptimalControlProbl
   return outcome.take();
 }
 
+// The last stage under the hard law: the best plan polished over mode schedules, then
+// one hard-law solve from the polish's controls, which gives the plan its gains (and
+// may descend further). Kept only when cheaper than the best so far.
+void polish_best(const DynamicsModel& dynamics, const OptimalControlProblem& problem,
+                 const EscapeOptions& options, const PlanHooks& hooks, Clock::time_point start,
+                 PlanResult* result) {
+  const auto* analytic = dynamic_cast<const AnalyticDynamics*>(&dynamics);
+  if (analytic == nullptr || result->cancelled || result->budget_exhausted || !usable(result->best)) return;
+  const std::string label = "mode polish";
+  const IlqgOptions ilqg = with_hooks(options, hooks, start, label);
+  SchedulePolishOptions polish_options = options.mode_polish;
+  polish_options.solve.ilqg.deadline = ilqg.deadline;
+  polish_options.solve.ilqg.cancel = ilqg.cancel;
+  polish_options.solve.ilqg.on_iteration = ilqg.on_iteration;
+  const SchedulePolishResult polished = polish_schedule(*analytic, problem, result->best.plan.controls, polish_options);
+  std::unique_ptr<DynamicsModel> hard = dynamics.clone_model();
+  hard->set_slack(SlackLaw::kHard, 0.0);
+  IlqgResult final_solve = solve_ilqg(*hard, problem, polished.controls, ilqg);
+  result->cancelled |= final_solve.termination == IlqgTermination::kCancelled;
+  result->budget_exhausted |= final_solve.termination == IlqgTermination::kTimeBudget;
+  if (final_solve.termination == IlqgTermination::kCancelled) return;
+  result->starts.push_back({label, final_solve.cost, polished.iterations + final_solve.iterations,
+                            final_solve.termination});
+  if (!usable(final_solve) || !(final_solve.cost < result->best.cost)) return;
+  result->best = std::move(final_solve);
+  result->best_start += " + " + label;
+  result->total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  if (hooks.on_improvement) hooks.on_improvement(*result);
+}
+
 }  // namespace
 
 // Phase one runs every basic start of the requested set and, for the cross warm
@@ -272,6 +304,10 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
     for (const StartReport& r : result.starts) if (r.label == "from " + std::string(to_string(other))) ordered.push_back(r);
   }
   result.starts = std::move(ordered);
+  if (law == SlackLaw::kHard && options.mode_polish.enabled) {
+    polish_best(dynamics, problem, options, hooks, start, &result);
+    result.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  }
   return result;
 }
 

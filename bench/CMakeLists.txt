@@ -32,3 +32,9 @@ target_link_libraries(bench_certify PRIVATE has_app benchmark::benchmark_main)
 add_executable(bench_soak bench_soak.cpp)
 target_compile_options(bench_soak PRIVATE ${HAS_WARNINGS})
 target_link_libraries(bench_soak PRIVATE has_studio_core benchmark::benchmark_main)
+
+# The mode-schedule polish on the paper's twelve runs: plan cost before and after
+# against the certificate's best, and wall times (docs/optimality.md).
+add_executable(paper_polish_report paper_polish_report.cpp)
+target_compile_options(paper_polish_report PRIVATE ${HAS_WARNINGS})
+target_link_libraries(paper_polish_report PRIVATE has_ankle benchmark::benchmark)

@@ -95,7 +95,7 @@ template <int NX, int NU>
 void IlqgSolver<NX, NU>::linearize_all() {
   const auto start = Clock::now();
   for (int k = 0; k < n_; ++k) {
-    dynamics_.linearize(result_.plan.states[k], result_.plan.controls[k], &A_[k], &B_[k]);
+    dynamics_.linearize_at(k, result_.plan.states[k], result_.plan.controls[k], &A_[k], &B_[k]);
   }
   result_.timing.derivatives_ms += ms_since(start);
 }
@@ -192,7 +192,7 @@ void IlqgSolver<NX, NU>::forward_pass(double alpha, std::vector<State>* states,
     const Control u = plan.controls[k] + alpha * feedforward_[k] +
                       gains_[k] * ((*states)[k] - plan.states[k]);
     (*controls)[k] = u.cwiseMax(problem_.lower).cwiseMin(problem_.upper);
-    const State next = dynamics_.step((*states)[k], (*controls)[k]);
+    const State next = dynamics_.step_at(k, (*states)[k], (*controls)[k]);
     if (feasible_) {
       (*states)[k + 1] = next;
     } else {
@@ -304,7 +304,7 @@ bool IlqgSolver<NX, NU>::initialise(const std::vector<Control>& initial_controls
     plan.states[0] = problem_.x0;
     gaps_.assign(n_ + 1, State::Zero());
     for (int k = 0; k < n_; ++k) {
-      gaps_[k + 1] = dynamics_.step(plan.states[k], plan.controls[k]) - plan.states[k + 1];
+      gaps_[k + 1] = dynamics_.step_at(k, plan.states[k], plan.controls[k]) - plan.states[k + 1];
     }
     trial_next_.assign(n_ + 1, State::Zero());
     Vx_.assign(n_ + 1, State::Zero());
@@ -405,7 +405,9 @@ std::vector<typename Dims<NX, NU>::State> rollout(Plant<NX, NU>& dynamics,
                                                   const std::vector<typename Dims<NX, NU>::Control>& controls) {
   std::vector<typename Dims<NX, NU>::State> states(controls.size() + 1);
   states[0] = x0;
-  for (size_t k = 0; k < controls.size(); ++k) states[k + 1] = dynamics.step(states[k], controls[k]);
+  for (size_t k = 0; k < controls.size(); ++k) {
+    states[k + 1] = dynamics.step_at(static_cast<int>(k), states[k], controls[k]);
+  }
   return states;
 }
 

@@ -3,7 +3,8 @@
 // ActionModel: step() is calc, linearize() is calcDiff into matrices the caller
 // allocated once (the solver keeps one A_k, B_k per knot for the whole solve), and each
 // clone() owns its scratch memory, so one clone per thread runs without locks.
-// The engine knows nothing else of a plant; the ankle is one (ankle/dynamics_model.h).
+// A plant may vary with the knot (step_at, linearize_at). The engine knows nothing else
+// of a plant; the ankle is one (ankle/dynamics_model.h).
 #pragma once
 
 #include <memory>
@@ -42,6 +43,19 @@ class Plant {
   virtual void linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) = 0;
 
   virtual double dt() const = 0;
+
+  // The step and Jacobians of knot k (x = x_k, 0 <= k < horizon): the solver calls
+  // these, so a time-varying plant (one whose F depends on the knot, e.g. a schedule of
+  // modes held fixed per knot) overrides them. A time-invariant plant does not: they
+  // forward to step() and linearize().
+  virtual State step_at(int k, const State& x, const Control& u) {
+    static_cast<void>(k);
+    return step(x, u);
+  }
+  virtual void linearize_at(int k, const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) {
+    static_cast<void>(k);
+    linearize(x, u, A, B);
+  }
 
   // An independent copy with its own scratch memory, for another thread or start.
   virtual std::unique_ptr<Plant> clone() const = 0;

@@ -6,10 +6,12 @@
 // so it also shows that the engine needs nothing of the ankle.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Dense>
 
+#include "engine/augmented_lagrangian.h"
 #include "engine/ilqg.h"
 #include "engine/ilqg_solver.h"
 
@@ -149,6 +151,120 @@ TEST(DoubleIntegrator, ReportedCostIsTheTrajectorysCost) {
   const IlqgResult<2, 1> r = solve_ilqg(plant, p, std::vector<Control>(kSteps, Control::Zero()));
   EXPECT_NEAR(r.cost, cost.total(r.plan.states, r.plan.controls), 1e-12);
   EXPECT_EQ(r.plan.states, rollout(plant, p.x0, r.plan.controls));
+}
+
+
+// A time-varying plant: the force's gain changes per knot (B_k = gain(k) B). Its
+// step() and linearize() without a knot throw, so a solver that lost the knot fails.
+class ScaledDoubleIntegrator final : public Plant<2, 1> {
+ public:
+  static double gain(int k) { return 1.0 + 0.5 * ((k % 3) - 1); }  // 0.5, 1, 1.5, ...
+  State step_at(int k, const State& x, const Control& u) override {
+    return DoubleIntegrator::A() * x + gain(k) * DoubleIntegrator::B() * u;
+  }
+  void linearize_at(int k, const State&, const Control&, StateMatrix* a, ControlMatrix* b) override {
+    *a = DoubleIntegrator::A();
+    *b = gain(k) * DoubleIntegrator::B();
+  }
+  State step(const State&, const Control&) override { throw std::logic_error("step without a knot"); }
+  void linearize(const State&, const Control&, StateMatrix*, ControlMatrix*) override {
+    throw std::logic_error("linearize without a knot");
+  }
+  double dt() const override { return kH; }
+  std::unique_ptr<Plant> clone() const override { return std::make_unique<ScaledDoubleIntegrator>(*this); }
+};
+
+// The knot-indexed plant reaches the time-varying Riccati optimum (B_k in the
+// recursion), to the same tolerance as the time-invariant one: the solver passes each
+// knot's index to the step, the rollout and the linearisation.
+TEST(DoubleIntegrator, AKnotIndexedPlantReachesItsTimeVaryingRiccatiOptimum) {
+  ScaledDoubleIntegrator plant;
+  const LqCost cost;
+  const Problem<2, 1> p = problem(cost);
+  const IlqgResult<2, 1> r = solve_ilqg(plant, p, std::vector<Control>(kSteps, Control(0.25)), tight());
+  const D::StateMatrix A = DoubleIntegrator::A();
+  std::vector<D::FeedbackGain> K(kSteps);
+  D::StateMatrix P = cost.P;
+  for (int k = kSteps - 1; k >= 0; --k) {
+    const D::ControlMatrix B = ScaledDoubleIntegrator::gain(k) * DoubleIntegrator::B();
+    const D::ControlHessian H = cost.R + B.transpose() * P * B;
+    const D::FeedbackGain G = B.transpose() * P * A + cost.S;
+    K[k] = H.ldlt().solve(G);
+    P = cost.Q + A.transpose() * P * A - G.transpose() * K[k];
+    P = 0.5 * (P + P.transpose()).eval();
+  }
+  EXPECT_TRUE(is_converged(r.termination)) << to_string(r.termination);
+  EXPECT_NEAR(r.cost, p.x0.dot(P * p.x0), kTolerance);
+  State x = p.x0;
+  for (int k = 0; k < kSteps; ++k) {
+    const Control u = -K[k] * x;
+    ASSERT_NEAR(r.plan.controls[k][0], u[0], kTolerance) << "k = " << k;
+    x = plant.step_at(k, x, u);
+  }
+}
+
+// The LQ problem with one state row, position_10 >= b, where the unconstrained optimum
+// is 0.3 below b: the row is active at the optimum, which is then the equality-
+// constrained QP's, solved densely (states are linear in the controls). The augmented
+// Lagrangian must land on it with its multiplier; its outer loop stops at a violation
+// of 1e-10, which moves the O(1) forces by about that over the row's O(0.1) gain, so
+// 1e-6 is a wide margin over convergence while a wrong sign of psi' (the row pushed
+// the other way) or a missing psi'' leaves the forces O(0.1) off or the row violated.
+TEST(DoubleIntegrator, AugmentedLagrangianReachesTheConstrainedQpOptimum) {
+  DoubleIntegrator plant;
+  const LqCost cost;
+  const Problem<2, 1> p = problem(cost);
+  const int knot = 10;
+  // The states as X_k = M_k U + c_k.
+  std::vector<Eigen::MatrixXd> M(kSteps + 1, Eigen::MatrixXd::Zero(2, kSteps));
+  std::vector<State> c(kSteps + 1, p.x0);
+  for (int k = 0; k < kSteps; ++k) {
+    M[k + 1] = DoubleIntegrator::A() * M[k];
+    M[k + 1].col(k) += DoubleIntegrator::B();
+    c[k + 1] = DoubleIntegrator::A() * c[k];
+  }
+  // J = U'HU + 2g'U + const.
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(kSteps, kSteps);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(kSteps);
+  for (int k = 0; k < kSteps; ++k) {
+    H += M[k].transpose() * cost.Q * M[k];
+    g += M[k].transpose() * cost.Q * c[k];
+    H(k, k) += cost.R(0, 0);
+    const Eigen::RowVectorXd SM = cost.S * M[k];
+    H.row(k) += SM;  // 2 u_k S M_k U, symmetrised
+    H.col(k) += SM.transpose();
+    g[k] += (cost.S * c[k])(0);
+  }
+  H += M[kSteps].transpose() * cost.P * M[kSteps];
+  g += M[kSteps].transpose() * cost.P * c[kSteps];
+  const Eigen::VectorXd free_optimum = H.ldlt().solve(-g);
+  const double b = (M[knot] * free_optimum)(0) + c[knot][0] + 0.3;
+  // Stationarity 2HU + 2g - nu r = 0 with the row r'U = b - c_knot[0].
+  const Eigen::VectorXd r = M[knot].row(0).transpose();
+  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(kSteps + 1, kSteps + 1);
+  kkt.topLeftCorner(kSteps, kSteps) = 2.0 * H;
+  kkt.topRightCorner(kSteps, 1) = -r;
+  kkt.bottomLeftCorner(1, kSteps) = r.transpose();
+  Eigen::VectorXd rhs(kSteps + 1);
+  rhs << -2.0 * g, b - c[knot][0];
+  const Eigen::VectorXd solution = kkt.partialPivLu().solve(rhs);
+
+  LinearStateRow<2> row;
+  row.a = State(1.0, 0.0);
+  row.b = b;
+  row.knot = knot;
+  AugmentedLagrangianOptions options;
+  options.violation_tolerance = 1e-10;
+  options.ilqg = tight();
+  const AugmentedLagrangianResult<2, 1> al =
+      solve_augmented_lagrangian(plant, p, {row}, std::vector<Control>(kSteps, Control::Zero()), options);
+  EXPECT_TRUE(al.converged);
+  EXPECT_LE(al.violation, 1e-10);
+  ASSERT_EQ(al.multipliers.size(), 1u);
+  EXPECT_GT(solution[kSteps], 0.0);  // the row is active: a positive multiplier
+  EXPECT_NEAR(al.multipliers[0], solution[kSteps], 1e-6 * (1.0 + solution[kSteps]));
+  for (int k = 0; k < kSteps; ++k) ASSERT_NEAR(al.solve.plan.controls[k][0], solution[k], 1e-6) << "k = " << k;
+  EXPECT_NEAR(al.base_cost, cost.total(al.solve.plan.states, al.solve.plan.controls), 1e-12);
 }
 
 }  // namespace

@@ -1,0 +1,214 @@
+#include "ankle/schedule_polish.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "ankle/ilqg.h"
+
+namespace has {
+namespace {
+
+using Row = engine::LinearStateRow<kStateDim>;
+using Solve = engine::AugmentedLagrangianResult<kStateDim, kControlDim>;
+
+// A run of knots [first, last] of one muscle whose modes to flip; lower priority first.
+struct FlipRun {
+  int muscle = 0;
+  int first = 0, last = 0;
+  double priority = 0.0;
+};
+
+// One fixed-schedule solve and its controls' hard-law cost.
+struct Tried {
+  TautSchedule schedule;
+  Solve solve;
+  double cost = INFINITY;
+};
+
+// schedule_rows() lists knot k's rows as 2 (k - 1) + muscle.
+int row_index(int knot, int muscle) { return 2 * (knot - 1) + muscle; }
+
+// Runs of knots whose row is pressed: the optimum pushes against the switch there.
+// Most promising of all (priority < 0, the harder the push the earlier).
+void add_pressed_runs(const Tried& t, double pressed, std::vector<FlipRun>* runs) {
+  const int N = static_cast<int>(t.schedule.size());
+  const std::vector<double>& lambda = t.solve.multipliers;
+  for (int muscle = 0; muscle < 2; ++muscle) {
+    FlipRun run{muscle, -1, -1, 0.0};
+    for (int k = 1; k <= N; ++k) {
+      const double push = k < N ? lambda[static_cast<std::size_t>(row_index(k, muscle))] : 0.0;
+      if (push > pressed) {
+        if (run.first < 0) run.first = k;
+        run.last = k;
+        run.priority -= push;
+      } else if (run.first >= 0) {
+        runs->push_back(run);
+        run = {muscle, -1, -1, 0.0};
+      }
+    }
+  }
+}
+
+// Each switch moved one knot earlier and one later; the nearer the flipped knot's
+// margin is to zero, the more promising.
+void add_switch_shifts(const PlantParameters& p, const Tried& t, std::vector<FlipRun>* runs) {
+  const int N = static_cast<int>(t.schedule.size());
+  const std::vector<State>& states = t.solve.solve.plan.states;
+  for (int muscle = 0; muscle < 2; ++muscle) {
+    for (int k = 2; k < N; ++k) {
+      if (t.schedule[k][muscle] == t.schedule[k - 1][muscle]) continue;
+      runs->push_back({muscle, k - 1, k - 1, std::abs(string_margin_at(p, muscle, states[k - 1]))});
+      runs->push_back({muscle, k, k, std::abs(string_margin_at(p, muscle, states[k]))});
+    }
+  }
+}
+
+std::vector<FlipRun> neighbours(const PlantParameters& p, const Tried& t, double pressed) {
+  std::vector<FlipRun> runs;
+  if (t.solve.multipliers.size() == 2 * (t.schedule.size() - 1)) add_pressed_runs(t, pressed, &runs);
+  add_switch_shifts(p, t, &runs);
+  std::stable_sort(runs.begin(), runs.end(), [](const FlipRun& a, const FlipRun& b) { return a.priority < b.priority; });
+  return runs;
+}
+
+TautSchedule flipped(TautSchedule schedule, const FlipRun& run) {
+  for (int k = run.first; k <= run.last; ++k) schedule[k][run.muscle] = !schedule[k][run.muscle];
+  return schedule;
+}
+
+double elapsed_ms(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+}
+
+bool stopped(const IlqgResult& r) {
+  return r.termination == IlqgTermination::kCancelled || r.termination == IlqgTermination::kTimeBudget;
+}
+
+// Shared by both polishes: the hard-law plant and the bookkeeping of the cheapest.
+class Polisher {
+ public:
+  Polisher(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
+           const std::vector<Control>& controls, const SchedulePolishOptions& options)
+      : hard_(hard), problem_(problem), options_(options), begin_(std::chrono::steady_clock::now()) {
+    hard_.set_slack(SlackLaw::kHard, 0.0);
+    result_.controls = controls;
+    result_.given_cost = result_.cost = hard_cost(hard_, problem_, controls);
+  }
+
+  const PlantParameters& plant() const { return hard_.parameters(); }
+  bool budget_left() const { return result_.solves < options_.max_solves && !stop_; }
+
+  // Solves `schedule` from `controls`, with or without the rows; keeps the cheapest.
+  Tried solve(const TautSchedule& schedule, const std::vector<Control>& controls, bool rows) {
+    Tried t{schedule, {}, INFINITY};
+    ScheduledDynamics scheduled(hard_.parameters(), hard_.scheme(), hard_.dt(), schedule);
+    engine::AugmentedLagrangianOptions o = options_.solve;
+    if (!rows) o.max_outer_iterations = 1;
+    t.solve = engine::solve_augmented_lagrangian(
+        scheduled, problem_.engine_problem(), rows ? schedule_rows(plant(), schedule, options_.margin) : std::vector<Row>{},
+        controls, o);
+    ++result_.solves;
+    result_.iterations += t.solve.inner_iterations;
+    stop_ |= stopped(t.solve.solve);
+    t.cost = hard_cost(hard_, problem_, t.solve.solve.plan.controls);
+    if (!std::isfinite(t.cost)) t.cost = INFINITY;
+    if (t.cost < result_.cost) {
+      result_.cost = t.cost;
+      result_.controls = t.solve.solve.plan.controls;
+    }
+    return t;
+  }
+
+  std::vector<State> hard_rollout(const std::vector<Control>& controls) {
+    return rollout(hard_, problem_.x0, controls);
+  }
+
+  SchedulePolishResult finish(int flips_kept) {
+    result_.flips_kept = flips_kept;
+    result_.ms = elapsed_ms(begin_);
+    return std::move(result_);
+  }
+
+ private:
+  AnalyticDynamics hard_;
+  const OptimalControlProblem& problem_;
+  const SchedulePolishOptions& options_;
+  const std::chrono::steady_clock::time_point begin_;
+  SchedulePolishResult result_;
+  bool stop_ = false;
+};
+
+}  // namespace
+
+double hard_cost(AnalyticDynamics& hard, const OptimalControlProblem& problem, const std::vector<Control>& controls) {
+  const std::vector<State> states = rollout(hard, problem.x0, controls);
+  for (const State& x : states) if (!x.allFinite()) return INFINITY;
+  return problem.cost.total(states, controls);
+}
+
+std::vector<Row> schedule_rows(const PlantParameters& p, const TautSchedule& schedule, double delta) {
+  std::vector<Row> rows;
+  rows.reserve(2 * schedule.size());
+  for (int k = 1; k < static_cast<int>(schedule.size()); ++k) {
+    for (int m = 0; m < 2; ++m) {
+      // The margin L0 keps P_m -+ r theta is linear: its gradient is the row.
+      Row row;
+      row.a.setZero();
+      row.a[m == 0 ? kP1 : kP2] = p.L0 * p.keps;
+      row.a[kTheta] = (m == 0 ? -1.0 : 1.0) * p.r;
+      if (!schedule[k][m]) row.a = -row.a;
+      row.b = delta;
+      row.knot = k;
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
+                                     const std::vector<Control>& controls, const SchedulePolishOptions& options) {
+  Polisher polisher(hard, problem, controls, options);
+  Tried incumbent = polisher.solve(hard_schedule(polisher.plant(), polisher.hard_rollout(controls)), controls, true);
+  std::set<TautSchedule> visited = {incumbent.schedule};
+  int kept = 0;
+  bool moved = true;
+  while (moved && polisher.budget_left()) {
+    moved = false;
+    for (const FlipRun& run : neighbours(polisher.plant(), incumbent, options.pressed)) {
+      if (!polisher.budget_left()) break;
+      TautSchedule next = flipped(incumbent.schedule, run);
+      if (!visited.insert(next).second) continue;  // e.g. undoing the last move
+      Tried tried = polisher.solve(next, incumbent.solve.solve.plan.controls, true);
+      if (tried.cost < incumbent.cost * (1.0 - 1e-9)) {
+        incumbent = std::move(tried);
+        ++kept;
+        moved = true;
+        break;
+      }
+    }
+  }
+  return polisher.finish(kept);
+}
+
+SchedulePolishResult iterate_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
+                                      const std::vector<Control>& controls, const SchedulePolishOptions& options) {
+  Polisher polisher(hard, problem, controls, options);
+  std::vector<Control> current = controls;
+  double cost = INFINITY;
+  std::set<TautSchedule> visited;
+  int kept = 0;
+  while (polisher.budget_left()) {
+    const TautSchedule schedule = hard_schedule(polisher.plant(), polisher.hard_rollout(current));
+    if (!visited.insert(schedule).second) break;  // a cycle, or the schedule is its own
+    Tried tried = polisher.solve(schedule, current, false);
+    if (!(tried.cost < cost)) break;
+    cost = tried.cost;
+    current = tried.solve.solve.plan.controls;
+    ++kept;
+  }
+  return polisher.finish(kept);
+}
+
+}  // namespace has

@@ -1,0 +1,84 @@
+// The planner's answer to the hard string flag: a polish over mode schedules, the last
+// stage of plan_best under the hard law.
+//
+// Under the hard law (eq. 2's h in {0, 1}) the best plans keep a string exactly at the
+// edge of tautness over runs of knots. ILQG cannot follow that edge: the hard flag's
+// derivative is zero, and its line search rolls out the force's jump. Held to one mode
+// schedule (which strings are taut at each knot, ankle/scheduled_dynamics.h) the
+// problem is smooth, and each state is kept on its mode's side of the switch by linear
+// rows on the string margins (margin >= +delta where taut, <= -delta where slack),
+// priced by the engine's augmented Lagrangian (engine/augmented_lagrangian.h). ILQG
+// solves that; its controls, re-rolled under the hard law, are a plan of the requested
+// problem with the same cost wherever the rows hold.
+//
+// Then neighbouring schedules, first improvement kept, never one visited before: a run
+// of knots whose rows are pressed (non-zero multiplier: the optimum pushes against a
+// switch there, the harder the earlier), and each switch moved one knot earlier or
+// later (discrete switching times, which no multiplier prices). The search ends at a
+// schedule with no cheaper neighbour, or at its solve budget. The same moves as the
+// certificate's polish (certify/mode_polish.h), found here by the planner's own solver:
+// the two share no code.
+//
+// Every cost is the controls re-rolled under the hard law, and the result is never
+// dearer than the controls given (their own cost is the first candidate).
+#pragma once
+
+#include <vector>
+
+#include "ankle/analytic_dynamics.h"
+#include "ankle/problem.h"
+#include "ankle/scheduled_dynamics.h"
+#include "engine/augmented_lagrangian.h"
+
+namespace has {
+
+struct SchedulePolishOptions {
+  bool enabled = true;
+  int max_solves = 24;       // fixed-schedule solves per polish, the first one included
+  double margin = 1e-6;      // delta: each state this far on its mode's side (string length units;
+                             // margins are O(0.1) on the paper's plant)
+  double pressed = 1e-10;    // a row is pressed when its multiplier exceeds this
+  engine::AugmentedLagrangianOptions solve = default_solve();
+
+  static engine::AugmentedLagrangianOptions default_solve() {
+    engine::AugmentedLagrangianOptions o;
+    // rho violation 1e-7 (a tenth of delta) keeps every taut state's margin >= 0.9 delta.
+    o.violation_tolerance = 1e-7;
+    o.ilqg.cost_tolerance = 1e-10;
+    o.ilqg.max_iterations = 100;
+    return o;
+  }
+};
+
+struct SchedulePolishResult {
+  std::vector<Control> controls;  // the cheapest found (the given ones if none is cheaper)
+  double cost = 0.0;              // re-rolled under the hard law
+  double given_cost = 0.0;        // the given controls' re-rolled cost
+  int solves = 0;                 // fixed-schedule solves
+  int iterations = 0;             // ILQG iterations over every solve
+  int flips_kept = 0;             // neighbour moves that lowered the cost
+  double ms = 0.0;
+};
+
+// The controls' cost re-rolled from x0 under `hard` (the requested plant, hard law).
+double hard_cost(AnalyticDynamics& hard, const OptimalControlProblem& problem, const std::vector<Control>& controls);
+
+// The mode rows of a schedule: at knots 1..N-1, for each muscle, margin >= delta when
+// taut, -margin >= delta when slack (x_0 is given, so knot 0 keeps its own mode).
+std::vector<engine::LinearStateRow<kStateDim>> schedule_rows(const PlantParameters& p,
+                                                             const TautSchedule& schedule, double delta);
+
+// The polish above. `hard` is the requested plant (its law is set to hard for the
+// re-rolls); `options.solve.ilqg` carries the plan's deadline and cancel flag.
+SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
+                                     const std::vector<Control>& controls,
+                                     const SchedulePolishOptions& options = {});
+
+// The baseline it was measured against: mode iteration without rows. Solve under the
+// plan's own schedule, re-roll under the hard law, take that rollout's schedule,
+// repeat while the cost falls (at most max_solves solves).
+SchedulePolishResult iterate_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
+                                      const std::vector<Control>& controls,
+                                      const SchedulePolishOptions& options = {});
+
+}  // namespace has

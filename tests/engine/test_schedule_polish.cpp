@@ -1,0 +1,161 @@
+// The planner's mode-schedule polish (ankle/schedule_polish.h) and its pieces: the
+// plant held in one mode per knot (ankle/scheduled_dynamics.h), the augmented
+// Lagrangian's pricing of the mode rows (engine/augmented_lagrangian.h), and the
+// polish itself on the paper's problem.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "ankle/best_optimum.h"
+#include "ankle/schedule_polish.h"
+#include "paper_problem.h"
+
+namespace has {
+namespace {
+
+using test::kCase1;
+using test::kCase2;
+
+// States around the paper's trajectories: angles within +-1.2 rad, pressures 0 to 1.
+State random_state(std::mt19937& rng) {
+  std::uniform_real_distribution<double> angle(-1.2, 1.2), speed(-2.0, 2.0), pressure(0.0, 1.0), current(-1.0, 1.0);
+  return State(angle(rng), speed(rng), pressure(rng), pressure(rng), current(rng));
+}
+
+Control random_control(std::mt19937& rng) {
+  std::uniform_real_distribution<double> valve(0.0, 1.0), motor(-1.0, 1.0);
+  return Control(valve(rng), valve(rng), motor(rng));
+}
+
+// Held in the hard law's own mode at x, the scheduled plant is the hard law: the same
+// step and the same Jacobians (both have a zero flag derivative off the switch). The
+// same arithmetic on the same flags, so they agree to rounding (1e-13 on O(1) values);
+// a plant that ignored its schedule, or read another knot's row, would be off by a
+// string's force times dt (O(0.1)) at the knots where the two modes differ.
+TEST(ScheduledDynamics, EqualsTheHardLawInItsOwnModeAndDiffersInTheOther) {
+  const PlantParameters p = test::nominal_parameters();
+  AnalyticDynamics hard = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  std::mt19937 rng(11);
+  int compared = 0, differing = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const State x = random_state(rng);
+    const Control u = random_control(rng);
+    if (std::abs(string_margin_at(p, 0, x)) < 1e-3 || std::abs(string_margin_at(p, 1, x)) < 1e-3) continue;
+    const std::array<bool, 2> own = {string_margin_at(p, 0, x) >= 0.0, string_margin_at(p, 1, x) >= 0.0};
+    // Knot 3 in x's own mode, knot 4 with muscle 1's string in the other.
+    TautSchedule schedule(6, std::array<bool, 2>{false, false});
+    schedule[3] = own;
+    schedule[4] = {!own[0], own[1]};
+    ScheduledDynamics scheduled(p, DiscreteScheme::kExplicitEuler, test::kDt, schedule);
+    StateMatrix A_hard, A_own;
+    ControlMatrix B_hard, B_own;
+    hard.linearize(x, u, &A_hard, &B_hard);
+    scheduled.linearize_at(3, x, u, &A_own, &B_own);
+    EXPECT_LT((scheduled.step_at(3, x, u) - hard.step(x, u)).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_LT((A_own - A_hard).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_LT((B_own - B_hard).cwiseAbs().maxCoeff(), 1e-13);
+    // The string of muscle 1 pulls with force F1 (tens of N at these pressures): its
+    // flag flipped moves omega by dt r F1 / I, far above rounding.
+    const double omega_change = std::abs(scheduled.step_at(4, x, u)[kOmega] - hard.step(x, u)[kOmega]);
+    if (omega_change > 1e-6) ++differing;
+    ++compared;
+  }
+  EXPECT_GT(compared, 50);
+  // Muscle 1's curve is zero only at P1 = 0 (and P1 = 2 / keps, out of range).
+  EXPECT_EQ(differing, compared);
+}
+
+TEST(ScheduledDynamics, RefusesAKnotPastItsSchedule) {
+  ScheduledDynamics scheduled(test::nominal_parameters(), DiscreteScheme::kExplicitEuler, test::kDt,
+                              TautSchedule(3, std::array<bool, 2>{true, true}));
+  EXPECT_THROW(scheduled.step_at(3, State::Zero(), Control::Zero()), std::out_of_range);
+  EXPECT_THROW(scheduled.step_at(-1, State::Zero(), Control::Zero()), std::out_of_range);
+}
+
+// The rows are the margins' gradients: a row's value a'x - b is the margin (taut) or
+// minus it (slack) less delta, to rounding.
+TEST(ScheduleRows, AreTheStringMarginsOnTheModesSide) {
+  const PlantParameters p = test::nominal_parameters();
+  const TautSchedule schedule = {{true, false}, {true, false}, {false, true}};
+  const auto rows = schedule_rows(p, schedule, 1e-6);
+  ASSERT_EQ(rows.size(), 4u);  // knots 1 and 2, two muscles each; knot 0 is x0's own
+  std::mt19937 rng(5);
+  const State x = random_state(rng);
+  for (const auto& row : rows) {
+    const int m = static_cast<int>(&row - rows.data()) % 2;
+    const double sign = schedule[static_cast<std::size_t>(row.knot)][m] ? 1.0 : -1.0;
+    EXPECT_NEAR(row.a.dot(x) - row.b, sign * string_margin_at(p, m, x) - 1e-6, 1e-14);
+  }
+}
+
+// psi's gradient and Hessian against central differences of running() at points away
+// from the kink (lambda - rho c = 0), where psi is a quadratic: the differences are
+// then exact up to rounding, about eps * |psi| / h^2 = 1e-16 * 1e3 / 1e-8 for the
+// Hessian's second differences at h = 1e-4; the tolerance is 1e-5 relative to rho.
+TEST(AugmentedLagrangianCost, DerivativesMatchFiniteDifferences) {
+  const QuadraticCost base = test::paper_problem(kCase1, ActuatorSet::kHybrid).cost;
+  std::mt19937 rng(3);
+  std::vector<engine::LinearStateRow<kStateDim>> rows;
+  for (int i = 0; i < 3; ++i) {
+    engine::LinearStateRow<kStateDim> row;
+    row.a = State::Random();
+    row.b = 0.1 * i;
+    row.knot = 2;
+    rows.push_back(row);
+  }
+  engine::AugmentedLagrangianCost<kStateDim, kControlDim> cost(base, rows, 5);
+  cost.set_penalty(30.0);
+  // Multipliers from one update at a point where some rows are violated.
+  std::vector<State> states(6, State::Zero());
+  states[2] = State(0.3, -0.2, 0.1, 0.4, -0.3);
+  cost.update_multipliers(states);
+  const Control u(0.2, 0.3, -0.1);
+  int pressed_points = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const State x = 0.5 * State::Random();
+    bool near_kink = false;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      near_kink |= std::abs(cost.multipliers()[i] - cost.penalty() * cost.row_value(i, x)) < 1e-2;
+    }
+    if (near_kink) continue;
+    engine::KnotDerivatives<kStateDim, kControlDim> d;
+    cost.running_derivatives(2, x, u, &d);
+    State lx = State::Zero();
+    StateMatrix lxx = StateMatrix::Zero();
+    if (d.state_terms) {
+      lx = d.lx;
+      lxx = d.lxx;
+      ++pressed_points;
+    }
+    const double h = 1e-4;
+    for (int j = 0; j < kStateDim; ++j) {
+      const State e = h * State::Unit(j);
+      const double fd = (cost.running(2, x + e, u) - cost.running(2, x - e, u)) / (2 * h);
+      EXPECT_NEAR(lx[j], fd, 1e-6 * (1.0 + std::abs(fd)));
+      for (int l = 0; l < kStateDim; ++l) {
+        const State f = h * State::Unit(l);
+        const double fd2 = (cost.running(2, x + e + f, u) - cost.running(2, x + e - f, u) -
+                            cost.running(2, x - e + f, u) + cost.running(2, x - e - f, u)) / (4 * h * h);
+        EXPECT_NEAR(lxx(j, l), fd2, 1e-5 * cost.penalty());
+      }
+    }
+    // A knot without rows keeps the base cost's (no state terms for eq. 19).
+    engine::KnotDerivatives<kStateDim, kControlDim> plain;
+    cost.running_derivatives(1, x, u, &plain);
+    EXPECT_FALSE(plain.state_terms);
+    EXPECT_DOUBLE_EQ(cost.running(1, x, u), base.running(1, x, u));
+  }
+  EXPECT_GT(pressed_points, 5);  // the test saw pressed rows, not only flat psi
+}
+
+TEST(AugmentedLagrangianCost, RefusesARowOutsideTheHorizon) {
+  const QuadraticCost base = test::paper_problem(kCase1, ActuatorSet::kHybrid).cost;
+  engine::LinearStateRow<kStateDim> row;
+  row.a = State::Unit(0);
+  row.knot = 5;
+  EXPECT_THROW((engine::AugmentedLagrangianCost<kStateDim, kControlDim>(base, {row}, 5)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace has
