@@ -8,11 +8,10 @@
 // The best costs known from the issue (IPOPT with many starts and a polish) are printed
 // beside, not asserted: the certificate's mode-schedule polish beats five of them.
 //
-// Five runs miss the target today (docs/optimality.md: the plan is 0.9 % to 7.3 % above
-// the certificate's best, which polishes a mode schedule of the hard flag that ILQG's
-// search does not reach). They are instantiated as DISABLED_KnownMisses, so that every
-// run of the suite lists them as not run ("YOU HAVE 5 DISABLED TESTS", ctest's
-// "Disabled") instead of hiding them, and `--gtest_also_run_disabled_tests` checks them.
+// All twelve meet the target. Five of them (pneumatic and hybrid under the hard flag)
+// missed it, 0.9 % to 7.3 % above the certificate's best, until plan_best gained its own
+// mode-schedule polish (ankle/schedule_polish.h, docs/optimality.md); they were
+// DISABLED_KnownMisses until then.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -41,9 +40,8 @@ const PaperRun kMet[] = {
     {2, ActuatorSet::kMotorOnly, kPaperWuAsPrinted, 3.7590},
     {2, ActuatorSet::kPneumaticOnly, kPaperWuAsPrinted, 0.0026975},
     {2, ActuatorSet::kHybrid, kPaperWuAsPrinted, 0.0026366},
-};
-
-const PaperRun kKnownMisses[] = {
+    // Missed (by 0.9 % to 7.3 %) until the planner's own mode-schedule polish
+    // (ankle/schedule_polish.h) became plan_best's last stage under the hard law.
     {1, ActuatorSet::kPneumaticOnly, kDefaultWu, 0.0098402},
     {2, ActuatorSet::kPneumaticOnly, kDefaultWu, 0.026091},
     {2, ActuatorSet::kHybrid, kDefaultWu, 0.00064054},
@@ -77,7 +75,6 @@ std::string run_name(const ::testing::TestParamInfo<PaperRun>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperRuns, PlanOptimality, ::testing::ValuesIn(kMet), run_name);
-INSTANTIATE_TEST_SUITE_P(DISABLED_KnownMisses, PlanOptimality, ::testing::ValuesIn(kKnownMisses), run_name);
 
 }  // namespace
 }  // namespace has

@@ -66,10 +66,16 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
   });
   EXPECT_TRUE(labelled) << best.best_start;
   // The zero start, the co-contraction start (valves enabled), two random starts, the
-  // straight line and the two siblings, in that order.
+  // straight line and the two siblings, in that order; under the hard law then the
+  // mode polish of the best of them (ankle/schedule_polish.h), never under the smooth.
+  const bool hard = law == SlackLaw::kHard;
   EXPECT_EQ(best.starts.front().label, "zero");
-  EXPECT_EQ(best.starts.size(), control_enabled(set, kValve1) ? 7u : 6u);
-  EXPECT_EQ(best.starts.back().label.rfind("from ", 0), 0u) << best.starts.back().label;
+  EXPECT_EQ(best.starts.size(), (control_enabled(set, kValve1) ? 7u : 6u) + (hard ? 1u : 0u));
+  const std::string& last_sibling = best.starts[best.starts.size() - (hard ? 2 : 1)].label;
+  EXPECT_EQ(last_sibling.rfind("from ", 0), 0u) << last_sibling;
+  if (hard) {
+    EXPECT_EQ(best.starts.back().label.rfind("mode polish of ", 0), 0u) << best.starts.back().label;
+  }
 
   // Replayed through a fresh model with the requested law, the plan costs what it says
   // (so the continuation's smoothed stages do not leak into the result) ...

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <utility>
 
 #include "ankle/best_optimum.h"
 #include "ankle/schedule_polish.h"
@@ -155,6 +157,78 @@ TEST(AugmentedLagrangianCost, RefusesARowOutsideTheHorizon) {
   row.a = State::Unit(0);
   row.knot = 5;
   EXPECT_THROW((engine::AugmentedLagrangianCost<kStateDim, kControlDim>(base, {row}, 5)), std::invalid_argument);
+}
+
+
+// The default plan without its last stage: what the polish is given in plan_best.
+PlanResult unpolished_plan(const OptimalControlProblem& problem) {
+  const AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  EscapeOptions options;
+  options.mode_polish.enabled = false;
+  return plan_best(dynamics, problem, SlackLaw::kHard, 0.01, options);
+}
+
+// The cost the polish reports is its controls re-rolled under the hard law, and it is
+// never above the given controls' own: from zero controls (no string taut at first:
+// every schedule move is from a poor start), and from the default plan on a run where
+// the certificate finds nothing cheaper (Case 1 motor: the polish has nothing to win).
+// Both are exact comparisons of one computation (1e-12 relative for the re-roll, which
+// repeats the same arithmetic).
+TEST(SchedulePolish, IsNeverDearerThanItsInputAndReportsItsHardLawCost) {
+  const AnalyticDynamics hard = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  const OptimalControlProblem pneumatic = test::paper_problem(kCase1, ActuatorSet::kPneumaticOnly);
+  const OptimalControlProblem motor = test::paper_problem(kCase1, ActuatorSet::kMotorOnly);
+  SchedulePolishOptions options;
+  options.max_solves = 6;  // enough for moves; the property holds after any number
+  const std::vector<std::pair<const OptimalControlProblem*, std::vector<Control>>> inputs = {
+      {&pneumatic, std::vector<Control>(test::kHorizon, Control::Zero())},
+      {&motor, unpolished_plan(motor).best.plan.controls}};
+  for (const auto& [problem, controls] : inputs) {
+    const SchedulePolishResult r = polish_schedule(hard, *problem, controls, options);
+    AnalyticDynamics fresh = hard;
+    EXPECT_NEAR(r.given_cost, hard_cost(fresh, *problem, controls), 1e-12 * r.given_cost);
+    EXPECT_LE(r.cost, r.given_cost);
+    EXPECT_NEAR(r.cost, hard_cost(fresh, *problem, r.controls), 1e-12 * r.cost);
+    EXPECT_GE(r.solves, 1);
+    EXPECT_LE(r.solves, options.max_solves);
+    for (const Control& u : r.controls) EXPECT_EQ(apply_mask(problem->actuators, u), u);
+  }
+}
+
+// Case 2, pneumatic only, default Wu: the search without the polish stops at 0.0262215,
+// 0.94 % above the certificate's best, 0.0259777 (docs/certificate.md: IPOPT's own
+// mode-schedule polish, which moves one switch of muscle 1 by one knot). The planner's
+// polish, from the planner's plan and with its own solver, must reach it within issue
+// 8's 0.1 %; without the rows (mode iteration) it stays at the plan's cost
+// (docs/optimality.md).
+TEST(SchedulePolish, ReachesTheCertificatesBestOnCase2Pneumatic) {
+  const OptimalControlProblem problem = test::paper_problem(kCase2, ActuatorSet::kPneumaticOnly);
+  const PlanResult before = unpolished_plan(problem);
+  const AnalyticDynamics hard = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  const SchedulePolishResult r = polish_schedule(hard, problem, before.best.plan.controls);
+  std::printf("case 2 pneumatic: plan %.7g, polished %.7g (%d solves, %d moves kept, %.0f ms)\n",
+              before.best.cost, r.cost, r.solves, r.flips_kept, r.ms);
+  EXPECT_GT(before.best.cost, 0.0259777 * 1.005) << "the search alone now reaches it: the test shows nothing";
+  EXPECT_LE(r.cost, 0.0259777 * 1.001);
+}
+
+// plan_best's last stage under the hard law: the polished plan is the result, its
+// start listed by the name it reports, its trajectory the hard law's rollout of its
+// controls (so the schedule's plant does not leak into the plan).
+TEST(SchedulePolish, IsPlanBestsLastStageUnderTheHardLaw) {
+  const OptimalControlProblem problem = test::paper_problem(kCase2, ActuatorSet::kPneumaticOnly);
+  const AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  const PlanResult r = plan_best(dynamics, problem, SlackLaw::kHard, 0.01);
+  EXPECT_EQ(r.best_start.rfind("mode polish of ", 0), 0u) << r.best_start;
+  EXPECT_EQ(r.starts.back().label, r.best_start);
+  EXPECT_EQ(r.starts.back().cost, r.best.cost);
+  EXPECT_LE(r.best.cost, 0.0259777 * 1.001);
+  AnalyticDynamics fresh = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  const std::vector<State> replay = rollout(fresh, problem.x0, r.best.plan.controls);
+  for (std::size_t k = 0; k < replay.size(); ++k) {
+    ASSERT_LT((replay[k] - r.best.plan.states[k]).cwiseAbs().maxCoeff(), 1e-12) << "state " << k;
+  }
+  EXPECT_EQ(r.best.plan.gains.size(), static_cast<std::size_t>(problem.horizon));
 }
 
 }  // namespace
