@@ -218,7 +218,7 @@ void polish_best(const DynamicsModel& dynamics, const OptimalControlProblem& pro
                  PlanResult* result) {
   const auto* analytic = dynamic_cast<const AnalyticDynamics*>(&dynamics);
   if (analytic == nullptr || result->cancelled || result->budget_exhausted || !usable(result->best)) return;
-  const std::string label = "mode polish";
+  const std::string label = "mode polish of " + result->best_start;
   const IlqgOptions ilqg = with_hooks(options, hooks, start, label);
   SchedulePolishOptions polish_options = options.mode_polish;
   polish_options.solve.ilqg.deadline = ilqg.deadline;
@@ -235,7 +235,7 @@ void polish_best(const DynamicsModel& dynamics, const OptimalControlProblem& pro
                             final_solve.termination});
   if (!usable(final_solve) || !(final_solve.cost < result->best.cost)) return;
   result->best = std::move(final_solve);
-  result->best_start += " + " + label;
+  result->best_start = label;
   result->total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   if (hooks.on_improvement) hooks.on_improvement(*result);
 }

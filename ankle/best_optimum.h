@@ -12,7 +12,7 @@
 //    that make the hybrid never worse than either single set). A warm start is
 //    already a plan under the requested law, so it skips the continuation.
 // Under the hard law the best of them is finally polished over mode schedules
-// (ankle/schedule_polish.h), reported as the start "mode polish".
+// (ankle/schedule_polish.h), reported as the start "mode polish of <its start>".
 // Every start of every set is one task on a shared ThreadPool. The plan is anytime:
 // each time the best plan so far improves, PlanHooks::on_improvement sees it.
 #pragma once

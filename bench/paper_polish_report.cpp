@@ -42,8 +42,8 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 
 int run(bool baseline) {
   std::printf("| run | certificate best | plan before | ratio | ms | plan after | ratio | ms | polish start |%s\n",
-              baseline ? " mode iteration | ratio | ms |" : "");
-  std::printf("|---|---|---|---|---|---|---|---|---|%s\n", baseline ? "---|---|---|" : "");
+              baseline ? " mode iteration | ratio | first solve only | ratio | polish solves / moves kept / ms |" : "");
+  std::printf("|---|---|---|---|---|---|---|---|---|%s\n", baseline ? "---|---|---|---|---|" : "");
   for (const PaperRun& r : kRuns) {
     OptimalControlProblem problem = paper_problem(r.which, r.set);
     problem.cost.Wu = r.Wu;
@@ -61,11 +61,16 @@ int run(bool baseline) {
                 b.best.cost, b.best.cost / r.certificate_best, b_ms, a.best.cost,
                 a.best.cost / r.certificate_best, a_ms, a.best_start.c_str());
     if (baseline) {
-      // The plan before, then mode iteration (no rows) from its controls.
+      // From the plan before: mode iteration (no rows); the rows' solve under the plan's
+      // own schedule with no neighbour moves; and the polish itself, for its counts.
       const auto& analytic = static_cast<const AnalyticDynamics&>(*dynamics);
-      t0 = std::chrono::steady_clock::now();
       const SchedulePolishResult m = iterate_schedule(analytic, problem, b.best.plan.controls);
-      std::printf(" %.6g | %.4f | %.0f |", m.cost, m.cost / r.certificate_best, b_ms + ms_since(t0));
+      SchedulePolishOptions first_only;
+      first_only.max_solves = 1;
+      const SchedulePolishResult f = polish_schedule(analytic, problem, b.best.plan.controls, first_only);
+      const SchedulePolishResult p = polish_schedule(analytic, problem, b.best.plan.controls);
+      std::printf(" %.6g | %.4f | %.6g | %.4f | %d / %d / %.0f |", m.cost, m.cost / r.certificate_best, f.cost,
+                  f.cost / r.certificate_best, p.solves, p.flips_kept, p.ms);
     }
     std::printf("\n");
     std::fflush(stdout);
