@@ -105,6 +105,7 @@ class Polisher {
     Tried t{schedule, {}, INFINITY};
     ScheduledDynamics scheduled(hard_.parameters(), hard_.scheme(), hard_.dt(), schedule);
     engine::AugmentedLagrangianOptions o = options_.solve;
+    o.violation_tolerance = 0.1 * options_.margin;
     if (!rows) o.max_outer_iterations = 1;
     t.solve = engine::solve_augmented_lagrangian(
         scheduled, problem_.engine_problem(), rows ? schedule_rows(plant(), schedule, options_.margin) : std::vector<Row>{},

@@ -35,15 +35,18 @@ namespace has {
 struct SchedulePolishOptions {
   bool enabled = true;
   int max_solves = 24;       // fixed-schedule solves per polish, the first one included
-  double margin = 1e-6;      // delta: each state this far on its mode's side (string length units;
-                             // margins are O(0.1) on the paper's plant)
+  // delta: each state this far on its mode's side (string length units; margins are
+  // O(0.1) on the paper's plant). Each solve stops at a violation of delta / 10, so a
+  // taut string's margin stays >= 0.9 delta > 0 and a slack one's <= -0.9 delta < 0:
+  // the hard law then agrees with the schedule. The cost grows with delta where rows
+  // are pressed (1e-6 left the printed-order Case 1 pneumatic run 0.07 % dearer
+  // than 1e-7, docs/optimality.md); 1e-7 is the certificate's choice too.
+  double margin = 1e-7;
   double pressed = 1e-10;    // a row is pressed when its multiplier exceeds this
-  engine::AugmentedLagrangianOptions solve = default_solve();
+  engine::AugmentedLagrangianOptions solve = default_solve();  // violation_tolerance: see margin
 
   static engine::AugmentedLagrangianOptions default_solve() {
     engine::AugmentedLagrangianOptions o;
-    // rho violation 1e-7 (a tenth of delta) keeps every taut state's margin >= 0.9 delta.
-    o.violation_tolerance = 1e-7;
     o.ilqg.cost_tolerance = 1e-10;
     o.ilqg.max_iterations = 100;
     return o;
