@@ -25,6 +25,15 @@ MpcReplan mpc_replan(const OptimalControlProblem& task, const Trajectory& active
   r.warm_start.resize(r.problem.horizon);
   for (int j = 0; j < r.problem.horizon; ++j)
     r.warm_start[j] = active.controls[std::min(j + shift, active.horizon() - 1)];
+  // The horizon moves with the run: the re-plan's knot j is the task's knot k + j, so a
+  // moving reference is followed from where it is now, r(t + j dt), not from its start
+  // again. Past the task's last sample the reference holds it, as QuadraticCost does;
+  // the terminal target (x_des, the reference's end) stays the task's.
+  std::vector<State>& reference = r.problem.cost.x_ref;
+  if (!reference.empty()) {
+    const int from = std::clamp(k, 0, static_cast<int>(reference.size()) - 1);
+    reference.erase(reference.begin(), reference.begin() + from);
+  }
   return r;
 }
 

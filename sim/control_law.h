@@ -26,7 +26,9 @@ Control mpc_control(const Trajectory& active, int since, const State& x, const C
 // The re-plan at step k from x: the task's horizon shrinking to its deadline while at
 // least `min_horizon_steps` remain, then that many steps, receding; warm-started with
 // `active` shifted by `shift` steps (the steps since it was made), its last control
-// repeated where the new horizon reaches further.
+// repeated where the new horizon reaches further. A tracking task's reference moves
+// with the horizon: the re-plan's r_j is the task's r_{k+j} (its last sample held past
+// its end), so that at t = k dt the plan follows r(t + j dt).
 struct MpcReplan {
   OptimalControlProblem problem;
   std::vector<Control> warm_start;

@@ -73,5 +73,32 @@ TEST(ControlLaw, MpcReplanShrinksToTheDeadlineThenRecedes) {
   EXPECT_EQ(mpc_replan(task, active, 29, 1, x, 50).problem.horizon, 30);
 }
 
+// A tracking task's re-plan at step j follows the reference from step j on: its knot i
+// is the task's knot j + i (the last sample held past the task's end), not knot i
+// again. Every sample differs, so a reference left unshifted, shifted by the warm
+// start's shift instead of the step, or off by one fails at the first knot.
+TEST(ControlLaw, MpcReplanAtStepJUsesTheReferenceShiftedByJ) {
+  OptimalControlProblem task;
+  task.horizon = 150;
+  task.cost.Wx_run = State(200.0, 0.5, 0.0, 0.0, 0.0);
+  for (int k = 0; k <= task.horizon; ++k)
+    task.cost.x_ref.push_back(State(-0.4 + 0.003 * k, 0.3 - 0.002 * k, 0.001 * k, 0.0, 0.0));
+  task.cost.x_des = task.cost.x_ref.back();
+  const Trajectory active = distinct_plan(150);
+  const State x(-0.2, 0.4, 0.1, 0.2, 0.05);
+  for (int j : {0, 1, 7, 99, 100, 140, 150, 163}) {
+    const MpcReplan next = mpc_replan(task, active, j, 3, x, 50);
+    for (int i = 0; i <= next.problem.horizon; ++i)
+      ASSERT_EQ(next.problem.cost.reference(i), task.cost.reference(j + i)) << "step " << j << ", knot " << i;
+    EXPECT_EQ(next.problem.cost.x_des, task.cost.x_des) << "the terminal target is the task's";
+  }
+  // A point-to-point task has no samples to shift: every knot's reference is x_des.
+  OptimalControlProblem reach;
+  reach.cost.x_des = State(0.1, 0.0, 0.0, 0.0, 0.0);
+  const MpcReplan next = mpc_replan(reach, active, 40, 1, x, 50);
+  EXPECT_TRUE(next.problem.cost.x_ref.empty());
+  EXPECT_EQ(next.problem.cost.reference(5), reach.cost.x_des);
+}
+
 }  // namespace
 }  // namespace has
