@@ -7,6 +7,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "app/studio/numbered_path.h"
@@ -143,7 +145,10 @@ bool StudioPanel::header(PanelState& state, const char* name, const char* label,
 
 bool StudioPanel::number_field(StudioSession& session, PanelState& state, const std::string& label,
                                double* value, const char* format) {
-  const std::string name = label.substr(0, label.find("##"));
+  // The layout's name: the visible label, or for a field without one ("##Wx_run
+  // theta") what follows the ##.
+  const auto hashes = label.find("##");
+  const std::string name = hashes == 0 ? label.substr(2) : label.substr(0, hashes);
   std::string& draft = drafts_.try_emplace(label, fmt(format, *value)).first->second;
   ImGui::InputText(label.c_str(), &draft, ImGuiInputTextFlags_CharsScientific);
   note(state, name);
@@ -319,6 +324,7 @@ void StudioPanel::task_section(StudioSession& session, PanelState& state, Scenar
   ImGui::SameLine();
   radio("hybrid", &next.actuators, ActuatorSet::kHybrid);
   note(state, "hybrid");
+  tracking_rows(session, state, next);
 
   ImGui::Text("start x0");
   ImGui::SameLine();
@@ -378,6 +384,171 @@ void StudioPanel::task_section(StudioSession& session, PanelState& state, Scenar
     next.scheme = mujoco_scheme ? DiscreteScheme::kMujocoEuler : DiscreteScheme::kExplicitEuler;
   ImGui::EndDisabled();
   note(state, "MuJoCo's Euler");
+}
+
+namespace {
+
+// The first choice of a tracking task: a 1 Hz sine of 0.2 rad about the target's angle
+// (slow and small enough for the hybrid: tests/sim follows it), a chirp over the same
+// amplitude from 0.5 to 2 Hz, and the gait task's running weight
+// (assets/scenarios/gait_tracking.json).
+std::array<Reference, 4> default_references(const Scenario& s) {
+  std::array<Reference, 4> r;
+  r[static_cast<int>(ReferenceKind::kSine)].kind = ReferenceKind::kSine;
+  r[static_cast<int>(ReferenceKind::kSine)].amplitude = 0.2;
+  r[static_cast<int>(ReferenceKind::kSine)].frequency_hz = 1.0;
+  r[static_cast<int>(ReferenceKind::kSine)].offset = std::clamp(s.x_des[kTheta], -2.9, 2.9);
+  r[static_cast<int>(ReferenceKind::kChirp)].kind = ReferenceKind::kChirp;
+  r[static_cast<int>(ReferenceKind::kChirp)].amplitude = 0.2;
+  r[static_cast<int>(ReferenceKind::kChirp)].f0_hz = 0.5;
+  r[static_cast<int>(ReferenceKind::kChirp)].f1_hz = 2.0;
+  r[static_cast<int>(ReferenceKind::kCsv)].kind = ReferenceKind::kCsv;
+  return r;
+}
+const State kDefaultWxRun = (State() << 200.0, 0.5, 0.0, 0.0, 0.0).finished();
+
+// The width of each of `n` fields on one line whose labels take `labels` pixels (none:
+// fields without a visible label, which ImGui does not space from one).
+float field_width(int n, float labels, bool labelled = true) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float gaps = (n - 1) * style.ItemSpacing.x + (labelled ? n * style.ItemInnerSpacing.x : 0.0f);
+  return std::max(30.0f, (ImGui::GetContentRegionAvail().x - labels - gaps) / n);
+}
+
+}  // namespace
+
+void StudioPanel::tracking_rows(StudioSession& session, PanelState& state, Scenario& next) {
+  if (!references_seeded_) {
+    reference_by_kind_ = default_references(next);
+    references_seeded_ = true;
+  }
+  Reference& r = next.reference;
+  reference_by_kind_[static_cast<int>(r.kind)] = r;  // the settings' own (a file loaded) win
+  const bool tracking = is_tracking(next);
+  ImGui::Text("task");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("point-to-point", !tracking) && tracking) {
+    tracking_reference_ = r;
+    tracking_weight_ = next.Wx_run;
+    r = Reference{};
+    next.Wx_run = State::Zero();
+  }
+  note(state, "point-to-point");
+  tooltip("reach x_des at the horizon at least energy (eq. 19 as printed)");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("tracking", tracking) && !tracking) {
+    const bool first = tracking_reference_.kind == ReferenceKind::kConstant && (tracking_weight_.array() == 0.0).all();
+    r = first ? reference_by_kind_[static_cast<int>(ReferenceKind::kSine)] : tracking_reference_;
+    next.Wx_run = first ? kDefaultWxRun : tracking_weight_;
+  }
+  note(state, "tracking");
+  tooltip("follow a reference theta(t) on the way: a running cost\ndt (x - r)' Wx_run (x - r) at every knot");
+
+  ImGui::BeginDisabled(!tracking);
+  ImGui::Text("reference");
+  ImGui::SameLine();
+  ReferenceKind kind = r.kind;
+  const std::pair<const char*, ReferenceKind> kinds[] = {{"hold x_des", ReferenceKind::kConstant},
+                                                         {"sine", ReferenceKind::kSine},
+                                                         {"chirp", ReferenceKind::kChirp},
+                                                         {"csv", ReferenceKind::kCsv}};
+  for (const auto& [label, option] : kinds) {
+    if (option != ReferenceKind::kConstant) ImGui::SameLine();
+    radio(label, &kind, option);
+    note(state, std::string("reference ") + label);
+  }
+  if (kind != r.kind) {
+    Reference chosen = reference_by_kind_[static_cast<int>(kind)];
+    if (kind == ReferenceKind::kCsv && !chosen.samples) {
+      // No CSV read yet: the path typed in the field below, if there is one.
+      try {
+        if (csv_draft_.empty()) throw std::runtime_error("type its path (columns t,theta[,omega]) in the csv field");
+        chosen.path = csv_draft_;
+        chosen.samples = std::make_shared<const ReferenceSamples>(read_reference_samples(csv_draft_));
+        r = chosen;
+      } catch (const std::exception& e) {
+        session.set_error(std::string("no reference CSV: ") + e.what() + "; the reference stays " +
+                          std::string(to_string(r.kind)));
+      }
+    } else {
+      r = chosen;
+    }
+  }
+
+  // The parameters of every kind, each field greyed out unless its kind is chosen. The
+  // names stand before the fields, so that a field's centre (where a click lands) is in
+  // its box.
+  const bool sine = r.kind == ReferenceKind::kSine, chirp = r.kind == ReferenceKind::kChirp;
+  Reference& sine_shown = sine ? r : reference_by_kind_[static_cast<int>(ReferenceKind::kSine)];
+  Reference& chirp_shown = chirp ? r : reference_by_kind_[static_cast<int>(ReferenceKind::kChirp)];
+  const ImGuiStyle& style = ImGui::GetStyle();
+  struct Parameter {
+    const char* name;
+    double* value;
+    bool enabled;
+  };
+  const Parameter rows[2][3] = {
+      {{"amplitude [rad]", chirp ? &chirp_shown.amplitude : &sine_shown.amplitude, sine || chirp},
+       {"offset [rad]", &sine_shown.offset, sine},
+       {nullptr, nullptr, false}},
+      {{"f [Hz]", &sine_shown.frequency_hz, sine}, {"f0 [Hz]", &chirp_shown.f0_hz, chirp}, {"f1 [Hz]", &chirp_shown.f1_hz, chirp}}};
+  for (const auto& row : rows) {
+    int n = 0;
+    float labels = 0.0f;
+    for (const Parameter& p : row) {
+      if (!p.name) continue;
+      ++n;
+      labels += ImGui::CalcTextSize(p.name).x + style.ItemInnerSpacing.x;
+    }
+    const float w = field_width(n, labels, false);
+    for (int i = 0; i < n; ++i) {
+      const Parameter& p = row[i];
+      if (i > 0) ImGui::SameLine();
+      ImGui::BeginDisabled(!p.enabled);
+      ImGui::TextUnformatted(p.name);
+      ImGui::SameLine(0.0f, style.ItemInnerSpacing.x);
+      ImGui::SetNextItemWidth(w);
+      number_field(session, state, std::string("##") + p.name, p.value, "%.4g");
+      ImGui::EndDisabled();
+    }
+  }
+  reference_csv_field(session, state, next);
+  ImGui::Text("Wx_run");
+  tooltip("the running state weight's diagonal: theta omega P1 P2 i");
+  const float w = field_width(kStateDim, ImGui::CalcTextSize("Wx_run").x + style.ItemSpacing.x, false);
+  for (int k = 0; k < kStateDim; ++k) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(w);
+    const std::string name = std::string("Wx_run ") + kStateNames[k];
+    number_field(session, state, "##" + name, &next.Wx_run[k], "%.4g");
+    tooltip((name + " (type a weight >= 0; Enter or a click elsewhere applies it)").c_str());
+  }
+  ImGui::EndDisabled();
+}
+
+// The reference CSV's path: read when the field loses focus or on Enter; a file that
+// cannot be read is refused with its reason and the reference stays as it was.
+void StudioPanel::reference_csv_field(StudioSession& session, PanelState& state, Scenario& next) {
+  Reference& r = next.reference;
+  ImGui::TextUnformatted("csv");
+  ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+  ImGui::InputText("##reference csv", &csv_draft_);
+  note(state, "reference csv");
+  tooltip("a CSV of t,theta[,omega] covering the horizon (assets/gait/ankle_gait.csv)");
+  const bool edited = ImGui::IsItemDeactivated();
+  if (!ImGui::IsItemActive() && !edited && r.kind == ReferenceKind::kCsv) csv_draft_ = r.path;
+  if (!edited || csv_draft_.empty() || (r.kind == ReferenceKind::kCsv && csv_draft_ == r.path)) return;
+  try {
+    Reference csv;
+    csv.kind = ReferenceKind::kCsv;
+    csv.path = csv_draft_;
+    csv.samples = std::make_shared<const ReferenceSamples>(read_reference_samples(csv_draft_));
+    r = csv;
+  } catch (const std::exception& e) {
+    session.set_error(std::string("reference CSV not read: ") + e.what() + "; the reference stays " +
+                      std::string(to_string(r.kind)));
+  }
 }
 
 // One row of log sliders per weight vector, each named in its tooltip and the layout

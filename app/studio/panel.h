@@ -1,6 +1,7 @@
 // The studio's control panel (Dear ImGui), one fixed window on the left: the planner's
 // status and options, the run (mode, pause, reset, step, speed), the task (actuator set,
-// start with the paper's presets, target, horizon, dt, slack law, back-end), the cost
+// point-to-point or tracking with the reference's kind, parameters and Wx_run, start
+// with the paper's presets, target, horizon, dt, slack law, back-end), the cost
 // weights (logarithmic sliders: they span decades), the Table I parameters of the
 // simulated plant, the disturbance, files (settings, MJCF, screenshot, video) and the
 // view. Every edit goes through StudioSession::apply, so the panel can never leave the
@@ -78,6 +79,11 @@ class StudioPanel {
   void plan_section(StudioSession& session, PanelState& state);
   void run_section(StudioSession& session, PanelState& state);
   void task_section(StudioSession& session, PanelState& state, Scenario& next);
+  // The task's kind: point-to-point (eq. 19 as printed) or tracking a reference (its
+  // kind, parameters and the running weight Wx_run), every field always drawn and
+  // greyed out where it does not apply, so that nothing moves with the choice.
+  void tracking_rows(StudioSession& session, PanelState& state, Scenario& next);
+  void reference_csv_field(StudioSession& session, PanelState& state, Scenario& next);
   void cost_section(PanelState& state, Scenario& next);
   void plant_section(StudioSession& session, PanelState& state, Scenario& next);
   void disturbance_section(StudioSession& session, PanelState& state, Scenario& next);
@@ -92,6 +98,15 @@ class StudioPanel {
   int base_generation_ = -1;
   PlantParameters base_;  // the MJCF's own parameters (what an override departs from)
   std::map<std::string, std::string> drafts_;  // the text of the number field being edited
+  // The tracking task last left for point-to-point, restored when tracking is chosen
+  // again (a first choice gets a sine and the gait task's weights).
+  Reference tracking_reference_;
+  State tracking_weight_ = State::Zero();
+  // Each kind's parameters as last set, so that switching kinds loses none of them
+  // while the settings hold only the chosen kind's (as a scenario file does).
+  std::array<Reference, 4> reference_by_kind_;
+  bool references_seeded_ = false;
+  std::string csv_draft_;  // the reference CSV's path as typed
 };
 
 }  // namespace has::studio

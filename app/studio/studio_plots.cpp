@@ -90,6 +90,21 @@ PlotSeries series(std::string label, const std::vector<double>& x, const std::ve
 
 }  // namespace
 
+PlotSeries reference_series(const PublishedPlan& plan, double dt, double t_end) {
+  PlotSeries line{"", {}, {}, kReferenceColour, 1.5f, true};  // named in the window title
+  const OptimalControlProblem& problem = plan.request.problem;
+  if (!problem.tracks()) return line;
+  for (int k = 0; k <= problem.horizon; ++k) {
+    line.x.push_back(k * dt);
+    line.y.push_back(problem.cost.reference(k)[kTheta]);
+  }
+  if (t_end > line.x.back()) {
+    line.x.push_back(t_end);
+    line.y.push_back(line.y.back());
+  }
+  return line;
+}
+
 // tau_a and tau_m's power per bin on log-log axes (bin 0, the mean at 0 Hz, has no place
 // on a log axis), round-off bins drawn at log_plot_floor, and the
 // crossover frequency as a vertical line named in the title.
@@ -146,7 +161,7 @@ void StudioPlots::draw(const StudioSession& session, ImVec2 pos, ImVec2 size) {
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar |
                                  ImGuiWindowFlags_NoSavedSettings;
-  if (!ImGui::Begin("Plots: the plan (blue; pale when coloured by signal), the MPC plan (light blue), this trial (orange; solid)", nullptr, flags)) {
+  if (!ImGui::Begin("Plots: plan (blue; pale by signal), MPC plan (light blue), this trial (orange), reference (cyan, dashed)", nullptr, flags)) {
     ImGui::End();
     return;
   }
@@ -201,7 +216,12 @@ void StudioPlots::draw(const StudioSession& session, ImVec2 pos, ImVec2 size) {
   };
 
   ImGui::BeginGroup();
-  course("##theta", "theta [rad]", kAngleScale, planned_and_run(plan.theta, mpc.theta, run.theta));
+  std::vector<PlotSeries> angle = planned_and_run(plan.theta, mpc.theta, run.theta);
+  if (sim.started()) {
+    PlotSeries reference = reference_series(*sim.setup().plan, sim.dt(), t_end);
+    if (!reference.x.empty()) angle.insert(angle.begin(), std::move(reference));
+  }
+  course("##theta", "theta [rad]", kAngleScale, std::move(angle));
   ImGui::SameLine();
   course("##omega", "omega [rad/s]", kVelocityScale, planned_and_run(plan.omega, mpc.omega, run.omega));
   ImGui::SameLine();

@@ -17,6 +17,7 @@
 #include "app/studio/plot_widget.h"
 #include "app/studio/spectra_cache.h"
 #include "app/studio/studio_layout.h"
+#include "app/studio/studio_plots.h"
 #include "app/studio/ui_text.h"
 #include "studio_test_support.h"
 
@@ -150,6 +151,28 @@ TEST(SpectraCache, IsThePlansSpectraComputedOncePerPlanAndPlant) {
   cache.get(second, s.dt, outcome.parameters, 2);
   EXPECT_EQ(cache.computations(), 3) << "a new plant";
   EXPECT_FALSE(cache.get(nullptr, s.dt, outcome.parameters, 2).has_value()) << "no plan, no spectra";
+}
+
+// The angle plot's reference is the plan's own: theta of r_k at t = k dt for every knot
+// (the reference of the request the plan answers, not the settings now), held at its
+// last sample to the trial's end; a point-to-point plan draws none, and a running
+// weight without samples (hold x_des) draws x_des's angle.
+TEST(StudioPlots, TheReferenceLineIsThePlansReferenceHeldToTheTrialsEnd) {
+  PublishedPlan plan;
+  OptimalControlProblem& p = plan.request.problem;
+  p.horizon = 4;
+  p.cost.x_des = State(0.4, 0.0, 0.0, 0.0, 0.0);
+  EXPECT_TRUE(reference_series(plan, 0.01, 1.0).x.empty()) << "point-to-point";
+  for (int k = 0; k <= p.horizon; ++k) p.cost.x_ref.push_back(State(0.1 * k - 0.2, 1.0, 0.0, 0.0, 0.0));
+  p.cost.Wx_run = State(200.0, 0.5, 0.0, 0.0, 0.0);
+  const PlotSeries line = reference_series(plan, 0.01, 0.2);
+  EXPECT_EQ(line.x, (std::vector<double>{0.0, 0.01, 0.02, 0.03, 0.04, 0.2}));
+  ASSERT_EQ(line.y.size(), 6u);
+  for (int k = 0; k <= p.horizon; ++k) EXPECT_DOUBLE_EQ(line.y[k], 0.1 * k - 0.2) << k;
+  EXPECT_DOUBLE_EQ(line.y[5], 0.2) << "held at the last sample";
+  EXPECT_EQ(line.colour, kReferenceColour);
+  p.cost.x_ref.clear();
+  EXPECT_EQ(reference_series(plan, 0.01, 0.04).y, std::vector<double>(5, 0.4)) << "hold x_des";
 }
 
 TEST(PanelText, CountsAndReadoutsReadAsEnglish) {

@@ -5,6 +5,9 @@
 //    Record, then click the same spot to stop" stops the recording;
 //  - the recording is not drawn in the error's red;
 //  - a Table I field and a Disturbance field apply a typed value when they lose focus;
+//  - the Task section's tracking controls (reference kind, parameters, Wx_run): the plan
+//    and its reference drawn, refusals in the status bar, kept in the settings and
+//    session files;
 //  - the keys of simulate (Tab, Shift+Tab, F1, Esc, [ ], Ctrl+L), the speed keys' range,
 //    numbered screenshots with absolute paths;
 //  - at 1024x640 every control and status line fits inside the panel's width;
@@ -326,6 +329,78 @@ TEST(StudioUi, KeysTypedWithXdotoolAtThreeFramesASecondAreAllApplied) {
   EXPECT_EQ(s["settings"]["plant"]["alpha"], 123.0) << "Ctrl+A, 12345678, five Backspaces, Enter: " << s["settings"];
   EXPECT_EQ(s["error"], "");
   EXPECT_LT(s["frames"]["fps"].get<double>(), 5.0) << "the keys came at a low frame rate";
+}
+
+// Pixels of the reference's cyan (studio_plots.h, kReferenceColour) inside the plots:
+// no other line, panel or text of the studio has red below 100 with green and blue
+// above 190 (the plan's blue has green 150, the motor's green blue 110).
+long reference_pixels(const Image& img, const json& plots) {
+  long n = 0;
+  for (int y = plots[1].get<int>(); y < std::min(img.height, plots[3].get<int>()); ++y)
+    for (int x = plots[0].get<int>(); x < std::min(img.width, plots[2].get<int>()); ++x) {
+      const unsigned char* p = img.at(x, y);
+      if (p[0] < 100 && p[1] > 190 && p[2] > 190) ++n;
+    }
+  return n;
+}
+
+// The Task section's tracking controls as a user drives them: "tracking" gives a sine
+// and the gait task's running weight, planned with the reference drawn in the angle
+// plot; typed parameters apply on Enter and on a click elsewhere, a value the scenario
+// refuses and text that is no number are refused in the status bar with the settings
+// kept; the settings file and the session file keep the reference; point-to-point
+// drops it from the plan and the plot, and the session file brings it back.
+TEST(StudioUi, TheTaskSectionSwitchesToTrackingASineAndKeepsItInTheFiles) {
+  TempFolder tmp;
+  const std::string typed_then_click = "\nkey ctrl+a\ntype ";
+  const Exited run = run_script(
+      tmp, "replan\nshow plan off\nshow run off\nshow cost off\nshow task on\n"
+           "click tracking\nreplan\nrun 0.2\nstatus tracking.json\nscreenshot " + tmp / "tracking.png" + "\n"
+           "click amplitude [rad]" + typed_then_click + "0.15\nkey enter\nreplan\nstatus typed.json\n"
+           "click amplitude [rad]" + typed_then_click + "9\nkey enter\nstatus refused.json\n"
+           "click f [Hz]" + typed_then_click + "1..5\nclick reference sine\nstatus not_a_number.json\n"
+           "click Wx_run theta" + typed_then_click + "300\nclick reference sine\nreplan\nstatus weight.json\n"
+           "save " + tmp / "tracking_settings.json" + "\nsave_session " + tmp / "tracking_session.json" + "\n"
+           "click point-to-point\nreplan\nrun 0.2\nstatus p2p.json\nscreenshot " + tmp / "p2p.png" + "\n"
+           "load_session " + tmp / "tracking_session.json" + "\nreplan\nstatus reloaded.json\nquit\n");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+
+  const json tracking = status_of(tmp, "tracking.json");
+  EXPECT_EQ(tracking["error"], "");
+  const json sine = {{"kind", "sine"}, {"amplitude", 0.2}, {"frequency_hz", 1.0}, {"offset", 0.0}};
+  EXPECT_EQ(tracking["settings"]["reference"], sine) << tracking["settings"];
+  EXPECT_EQ(tracking["settings"]["Wx_run"], json({200.0, 0.5, 0.0, 0.0, 0.0}));
+  ASSERT_FALSE(tracking["plan"].is_null());
+  const json plots = tracking["layout"]["@plots"];
+  EXPECT_GT(reference_pixels(read_png(tmp / "tracking.png"), plots), 40) << "the reference is drawn";
+
+  const json typed = status_of(tmp, "typed.json");
+  EXPECT_EQ(typed["error"], "");
+  EXPECT_EQ(typed["settings"]["reference"]["amplitude"], 0.15);
+  // 9 rad is outside [0, pi]: refused, naming the field, and 0.15 stays.
+  const json refused = status_of(tmp, "refused.json");
+  EXPECT_NE(refused["error"].get<std::string>().find("\"reference\""), std::string::npos) << refused["error"];
+  EXPECT_NE(refused["error"].get<std::string>().find("amplitude"), std::string::npos) << refused["error"];
+  EXPECT_EQ(refused["settings"]["reference"]["amplitude"], 0.15);
+  const json nan = status_of(tmp, "not_a_number.json");
+  // (The field takes only the characters of a number; "1..5" is made of them.)
+  EXPECT_EQ(nan["error"], "\"1..5\" is not a number: f [Hz] stays 1");
+  EXPECT_EQ(nan["settings"]["reference"]["frequency_hz"], 1.0);
+  const json weight = status_of(tmp, "weight.json");
+  EXPECT_EQ(weight["settings"]["Wx_run"][0], 300.0);
+
+  const Scenario saved = load_scenario(tmp / "tracking_settings.json");
+  EXPECT_EQ(saved.reference.kind, ReferenceKind::kSine);
+  EXPECT_EQ(saved.reference.amplitude, 0.15);
+  EXPECT_EQ(saved.Wx_run[kTheta], 300.0);
+
+  const json p2p = status_of(tmp, "p2p.json");
+  EXPECT_FALSE(p2p["settings"].contains("reference")) << p2p["settings"];
+  EXPECT_FALSE(p2p["settings"].contains("Wx_run"));
+  EXPECT_EQ(reference_pixels(read_png(tmp / "p2p.png"), plots), 0) << "a point-to-point plan has no reference";
+  const json reloaded = status_of(tmp, "reloaded.json");
+  EXPECT_EQ(reloaded["settings"]["reference"], weight["settings"]["reference"]);
+  EXPECT_EQ(reloaded["settings"]["Wx_run"], weight["settings"]["Wx_run"]);
 }
 
 }  // namespace
