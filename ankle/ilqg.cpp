@@ -8,8 +8,9 @@ HAS_ENGINE_INSTANTIATE_ILQG(kStateDim, kControlDim);
 }  // namespace engine
 
 IlqgResult solve_ilqg(DynamicsModel& dynamics, const OptimalControlProblem& problem,
-                      const std::vector<Control>& initial_controls, const IlqgOptions& options) {
-  return engine::solve_ilqg(dynamics, problem.engine_problem(), initial_controls, options);
+                      const std::vector<Control>& initial_controls, const IlqgOptions& options,
+                      IlqgWorkspace* workspace) {
+  return engine::solve_ilqg(dynamics, problem.engine_problem(), initial_controls, options, workspace);
 }
 
 IlqgResult solve_fddp(DynamicsModel& dynamics, const OptimalControlProblem& problem,

@@ -18,11 +18,14 @@ using engine::IlqgTiming;
 using engine::is_converged;
 using engine::to_string;
 using IlqgResult = engine::IlqgResult<kStateDim, kControlDim>;
+using IlqgWorkspace = engine::IlqgWorkspace<kStateDim, kControlDim>;
 
 // Solves from the given initial control sequence (horizon entries; projected into the
-// problem's effective box first). The dynamics model is used, not copied.
+// problem's effective box first). The dynamics model is used, not copied; a workspace
+// kept across solves (MPC) spares the solver its allocations (engine/ilqg.h).
 IlqgResult solve_ilqg(DynamicsModel& dynamics, const OptimalControlProblem& problem,
-                      const std::vector<Control>& initial_controls, const IlqgOptions& options = {});
+                      const std::vector<Control>& initial_controls, const IlqgOptions& options = {},
+                      IlqgWorkspace* workspace = nullptr);
 
 // Feasibility-driven DDP from a state guess (engine/ilqg.h, solve_fddp).
 IlqgResult solve_fddp(DynamicsModel& dynamics, const OptimalControlProblem& problem,

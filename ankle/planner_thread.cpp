@@ -12,7 +12,10 @@ PlanResult PlanRequest::solve(const PlanHooks& hooks, const std::atomic<bool>* c
   }
   std::unique_ptr<DynamicsModel> copy = dynamics->clone_model();
   copy->set_slack(slack, slack_width);
-  IlqgResult r = solve_ilqg(*copy, problem, warm_start, options.ilqg);
+  // The MPC re-plans of a planner thread, one after another: the solver's vectors are
+  // kept from one to the next (one workspace per thread, so none is shared).
+  thread_local IlqgWorkspace workspace;
+  IlqgResult r = solve_ilqg(*copy, problem, warm_start, options.ilqg, &workspace);
   PlanResult result;
   result.total_ms = r.solve_ms;
   result.best_start = "warm start";

@@ -70,13 +70,32 @@ struct IlqgResult {
   IlqgTiming timing;
 };
 
+// The solver's storage per knot (A_k, B_k, the feedforward terms and gains, the line
+// search's trial rollout), for a caller that solves again and again (MPC re-plans every
+// control step): a solve given one reuses its vectors instead of allocating them anew.
+// Scratch only: a solve overwrites every entry it reads (the feedforward terms, the
+// box QP's warm starts, start from zero as without a workspace), so the result does
+// not depend on what an earlier solve left in it. One workspace per thread.
+template <int NX, int NU>
+struct IlqgWorkspace {
+  using D = Dims<NX, NU>;
+  std::vector<typename D::StateMatrix> A;
+  std::vector<typename D::ControlMatrix> B;
+  std::vector<typename D::Control> feedforward;
+  std::vector<typename D::FeedbackGain> gains;
+  std::vector<typename D::State> trial_states;
+  std::vector<typename D::Control> trial_controls;
+};
+
 // Solves from the given initial control sequence (horizon entries; projected into the
-// problem's box first). The plant is used, not copied. The definitions are in
-// engine/ilqg_solver.h: a plant's adapter instantiates them once for its dimensions.
+// problem's box first). The plant is used, not copied; so is `workspace`, if given. The
+// definitions are in engine/ilqg_solver.h: a plant's adapter instantiates them once for
+// its dimensions.
 template <int NX, int NU>
 IlqgResult<NX, NU> solve_ilqg(Plant<NX, NU>& plant, const Problem<NX, NU>& problem,
                               const std::vector<typename Dims<NX, NU>::Control>& initial_controls,
-                              const IlqgOptions& options = {});
+                              const IlqgOptions& options = {},
+                              IlqgWorkspace<NX, NU>* workspace = nullptr);
 
 // Feasibility-driven DDP (Mastalli et al. 2020, Crocoddyl's FDDP) with the same box
 // and regularisation: starts from a state-trajectory guess (N + 1 states; the first is

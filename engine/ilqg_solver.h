@@ -44,10 +44,17 @@ class IlqgSolver {
   using FeedbackGain = typename D::FeedbackGain;
   using ControlHessian = typename D::ControlHessian;
 
-  IlqgSolver(Plant<NX, NU>& dynamics, const Problem<NX, NU>& problem, const IlqgOptions& options)
+  IlqgSolver(Plant<NX, NU>& dynamics, const Problem<NX, NU>& problem, const IlqgOptions& options,
+             IlqgWorkspace<NX, NU>* workspace = nullptr)
       : dynamics_(dynamics), problem_(problem), cost_(*problem.cost), options_(options),
-        n_(problem.horizon), A_(n_), B_(n_), feedforward_(n_, Control::Zero()),
-        gains_(n_, FeedbackGain::Zero()) {}
+        n_(problem.horizon), workspace_(workspace ? *workspace : own_), A_(workspace_.A), B_(workspace_.B),
+        feedforward_(workspace_.feedforward), gains_(workspace_.gains),
+        trial_states_(workspace_.trial_states), trial_controls_(workspace_.trial_controls) {
+    A_.resize(n_);
+    B_.resize(n_);
+    feedforward_.assign(n_, Control::Zero());
+    gains_.assign(n_, FeedbackGain::Zero());
+  }
 
   IlqgResult<NX, NU> solve(const std::vector<Control>& initial_controls,
                    const std::vector<State>* initial_states);
@@ -71,12 +78,15 @@ class IlqgSolver {
   const Cost<NX, NU>& cost_;
   const IlqgOptions& options_;
   const int n_;
-  std::vector<StateMatrix> A_;
-  std::vector<ControlMatrix> B_;
-  std::vector<Control> feedforward_;
-  std::vector<FeedbackGain> gains_;
-  std::vector<State> trial_states_;
-  std::vector<Control> trial_controls_;
+  // The per-knot vectors: the caller's workspace across solves, or this solve's own.
+  IlqgWorkspace<NX, NU> own_;
+  IlqgWorkspace<NX, NU>& workspace_;
+  std::vector<StateMatrix>& A_;
+  std::vector<ControlMatrix>& B_;
+  std::vector<Control>& feedforward_;
+  std::vector<FeedbackGain>& gains_;
+  std::vector<State>& trial_states_;
+  std::vector<Control>& trial_controls_;
   // Feasibility-driven DDP (Mastalli et al. 2020): while the states are a guess, not a
   // rollout, gaps_[k] = F(x_{k-1}, u_{k-1}) - x_k (gaps_[0] = 0, x_0 is given). The
   // backward pass then stores Vx_, Vxx_ for the gaps' share of the expected decrease,
@@ -332,7 +342,7 @@ IlqgResult<NX, NU> IlqgSolver<NX, NU>::solve(const std::vector<Control>& initial
   if (!finite) {
     finish(IlqgTermination::kNonFiniteStart, false);
     result_.solve_ms = ms_since(start_time);
-    return result_;
+    return std::move(result_);  // the solver is done: no copy of the plan
   }
   result_.cost = cost_.total(plan.states, plan.controls);
   result_.cost_history.push_back(result_.cost);
@@ -394,7 +404,7 @@ IlqgResult<NX, NU> IlqgSolver<NX, NU>::solve(const std::vector<Control>& initial
   // A_, B_ still belong to the final trajectory unless it changed since the last pass.
   finish(reason, !need_derivatives);
   result_.solve_ms = ms_since(start_time);
-  return result_;
+  return std::move(result_);
 }
 
 }  // namespace ilqg_detail
@@ -412,8 +422,8 @@ std::vector<typename Dims<NX, NU>::State> rollout(Plant<NX, NU>& dynamics,
 template <int NX, int NU>
 IlqgResult<NX, NU> solve_ilqg(Plant<NX, NU>& dynamics, const Problem<NX, NU>& problem,
                               const std::vector<typename Dims<NX, NU>::Control>& initial_controls,
-                              const IlqgOptions& options) {
-  return ilqg_detail::IlqgSolver<NX, NU>(dynamics, problem, options).solve(initial_controls, nullptr);
+                              const IlqgOptions& options, IlqgWorkspace<NX, NU>* workspace) {
+  return ilqg_detail::IlqgSolver<NX, NU>(dynamics, problem, options, workspace).solve(initial_controls, nullptr);
 }
 
 template <int NX, int NU>
@@ -428,7 +438,7 @@ IlqgResult<NX, NU> solve_fddp(Plant<NX, NU>& dynamics, const Problem<NX, NU>& pr
 #define HAS_ENGINE_INSTANTIATE_ILQG(NX, NU)                                                        \
   template IlqgResult<NX, NU> solve_ilqg<NX, NU>(Plant<NX, NU>&, const Problem<NX, NU>&,           \
                                                  const std::vector<Dims<NX, NU>::Control>&,         \
-                                                 const IlqgOptions&);                               \
+                                                 const IlqgOptions&, IlqgWorkspace<NX, NU>*);       \
   template IlqgResult<NX, NU> solve_fddp<NX, NU>(Plant<NX, NU>&, const Problem<NX, NU>&,           \
                                                  const std::vector<Dims<NX, NU>::State>&,           \
                                                  const std::vector<Dims<NX, NU>::Control>&,         \

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "model/ankle_model.h"
 #include "sim/control_law.h"
@@ -28,8 +29,8 @@ class Controller {
     const int shift = planned_at_ < 0 ? 0 : k - planned_at_;
     const int minimum = static_cast<int>(std::lround(settings_.mpc_min_horizon_s / planner_.dt()));
     const MpcReplan next = mpc_replan(problem_, plan_, k, shift, x, minimum);
-    const IlqgResult r = solve_ilqg(planner_, next.problem, next.warm_start, settings_.mpc_ilqg);
-    plan_ = r.plan;
+    IlqgResult r = solve_ilqg(planner_, next.problem, next.warm_start, settings_.mpc_ilqg, &workspace_);
+    plan_ = std::move(r.plan);
     planned_at_ = k;
     ++stats->replans;
     stats->replan_ms_mean += r.solve_ms;
@@ -42,6 +43,7 @@ class Controller {
   const ClosedLoopSettings& settings_;
   const ControlBounds box_;
   int planned_at_ = -1;
+  IlqgWorkspace workspace_;  // the solver's vectors, kept from one re-plan to the next
 };
 
 }  // namespace

@@ -8,7 +8,8 @@ has_add_test(test_engine
   test_best_optimum.cpp
   test_feedback.cpp
   test_paper_findings.cpp
-  test_tracking.cpp)
+  test_tracking.cpp
+  test_workspace.cpp)
 target_link_libraries(test_engine PRIVATE has_ankle)
 
 # The engine against a plant it has never seen (a linear double integrator, LQR in
