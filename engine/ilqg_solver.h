@@ -47,14 +47,20 @@ class IlqgSolver {
   IlqgSolver(Plant<NX, NU>& dynamics, const Problem<NX, NU>& problem, const IlqgOptions& options,
              IlqgWorkspace<NX, NU>* workspace = nullptr)
       : dynamics_(dynamics), problem_(problem), cost_(*problem.cost), options_(options),
-        n_(problem.horizon), workspace_(workspace ? *workspace : own_), A_(workspace_.A), B_(workspace_.B),
-        feedforward_(workspace_.feedforward), gains_(workspace_.gains),
-        trial_states_(workspace_.trial_states), trial_controls_(workspace_.trial_controls) {
+        n_(problem.horizon), workspace_(workspace) {
+    // The workspace's buffers are taken for the solve (a swap, no copy) and given back
+    // by the destructor; the members stay plain vectors, so the loops reach them as before.
+    if (workspace_) swap_workspace();
     A_.resize(n_);
     B_.resize(n_);
     feedforward_.assign(n_, Control::Zero());
     gains_.assign(n_, FeedbackGain::Zero());
   }
+  ~IlqgSolver() {
+    if (workspace_) swap_workspace();
+  }
+  IlqgSolver(const IlqgSolver&) = delete;
+  IlqgSolver& operator=(const IlqgSolver&) = delete;
 
   IlqgResult<NX, NU> solve(const std::vector<Control>& initial_controls,
                    const std::vector<State>* initial_states);
@@ -72,21 +78,27 @@ class IlqgSolver {
   void increase_mu();
   void decrease_mu();
   void finish(IlqgTermination reason, bool derivatives_current);
+  void swap_workspace() {
+    A_.swap(workspace_->A);
+    B_.swap(workspace_->B);
+    feedforward_.swap(workspace_->feedforward);
+    gains_.swap(workspace_->gains);
+    trial_states_.swap(workspace_->trial_states);
+    trial_controls_.swap(workspace_->trial_controls);
+  }
 
   Plant<NX, NU>& dynamics_;
   const Problem<NX, NU>& problem_;
   const Cost<NX, NU>& cost_;
   const IlqgOptions& options_;
   const int n_;
-  // The per-knot vectors: the caller's workspace across solves, or this solve's own.
-  IlqgWorkspace<NX, NU> own_;
-  IlqgWorkspace<NX, NU>& workspace_;
-  std::vector<StateMatrix>& A_;
-  std::vector<ControlMatrix>& B_;
-  std::vector<Control>& feedforward_;
-  std::vector<FeedbackGain>& gains_;
-  std::vector<State>& trial_states_;
-  std::vector<Control>& trial_controls_;
+  IlqgWorkspace<NX, NU>* const workspace_;  // lends the vectors below for the solve, or null
+  std::vector<StateMatrix> A_;
+  std::vector<ControlMatrix> B_;
+  std::vector<Control> feedforward_;
+  std::vector<FeedbackGain> gains_;
+  std::vector<State> trial_states_;
+  std::vector<Control> trial_controls_;
   // Feasibility-driven DDP (Mastalli et al. 2020): while the states are a guess, not a
   // rollout, gaps_[k] = F(x_{k-1}, u_{k-1}) - x_k (gaps_[0] = 0, x_0 is given). The
   // backward pass then stores Vx_, Vxx_ for the gaps' share of the expected decrease,

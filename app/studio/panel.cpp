@@ -422,9 +422,20 @@ void StudioPanel::tracking_rows(StudioSession& session, PanelState& state, Scena
     reference_by_kind_ = default_references(next);
     references_seeded_ = true;
   }
-  Reference& r = next.reference;
-  reference_by_kind_[static_cast<int>(r.kind)] = r;  // the settings' own (a file loaded) win
+  reference_by_kind_[static_cast<int>(next.reference.kind)] = next.reference;  // the settings' own (a file loaded) win
   const bool tracking = is_tracking(next);
+  task_kind_row(state, next, tracking);
+  ImGui::BeginDisabled(!tracking);
+  reference_kind_row(session, state, next);
+  reference_parameter_rows(session, state, next);
+  reference_csv_field(session, state, next);
+  running_weight_row(session, state, next);
+  ImGui::EndDisabled();
+}
+
+// Point-to-point keeps the tracking task it leaves, to come back to.
+void StudioPanel::task_kind_row(PanelState& state, Scenario& next, bool tracking) {
+  Reference& r = next.reference;
   ImGui::Text("task");
   ImGui::SameLine();
   if (ImGui::RadioButton("point-to-point", !tracking) && tracking) {
@@ -434,7 +445,7 @@ void StudioPanel::tracking_rows(StudioSession& session, PanelState& state, Scena
     next.Wx_run = State::Zero();
   }
   note(state, "point-to-point");
-  tooltip("reach x_des at the horizon at least energy (eq. 19 as printed)");
+  tooltip("reach x_des at the horizon with the least energy (eq. 19 as printed)");
   ImGui::SameLine();
   if (ImGui::RadioButton("tracking", tracking) && !tracking) {
     const bool first = tracking_reference_.kind == ReferenceKind::kConstant && (tracking_weight_.array() == 0.0).all();
@@ -443,8 +454,11 @@ void StudioPanel::tracking_rows(StudioSession& session, PanelState& state, Scena
   }
   note(state, "tracking");
   tooltip("follow a reference theta(t) on the way: a running cost\ndt (x - r)' Wx_run (x - r) at every knot");
+}
 
-  ImGui::BeginDisabled(!tracking);
+// A kind brings back its own parameters; csv needs a file read (the path typed below).
+void StudioPanel::reference_kind_row(StudioSession& session, PanelState& state, Scenario& next) {
+  Reference& r = next.reference;
   ImGui::Text("reference");
   ImGui::SameLine();
   ReferenceKind kind = r.kind;
@@ -461,8 +475,12 @@ void StudioPanel::tracking_rows(StudioSession& session, PanelState& state, Scena
     Reference chosen = reference_by_kind_[static_cast<int>(kind)];
     if (kind == ReferenceKind::kCsv && !chosen.samples) {
       // No CSV read yet: the path typed in the field below, if there is one.
+      if (csv_draft_.empty()) {
+        session.set_error("no reference CSV yet: type its path (columns t,theta[,omega]) in the csv field; "
+                          "the reference stays " + std::string(to_string(r.kind)));
+        return;
+      }
       try {
-        if (csv_draft_.empty()) throw std::runtime_error("type its path (columns t,theta[,omega]) in the csv field");
         chosen.path = csv_draft_;
         chosen.samples = std::make_shared<const ReferenceSamples>(read_reference_samples(csv_draft_));
         r = chosen;
@@ -474,7 +492,10 @@ void StudioPanel::tracking_rows(StudioSession& session, PanelState& state, Scena
       r = chosen;
     }
   }
+}
 
+void StudioPanel::reference_parameter_rows(StudioSession& session, PanelState& state, Scenario& next) {
+  Reference& r = next.reference;
   // The parameters of every kind, each field greyed out unless its kind is chosen. The
   // names stand before the fields, so that a field's centre (where a click lands) is in
   // its box.
@@ -512,7 +533,10 @@ void StudioPanel::tracking_rows(StudioSession& session, PanelState& state, Scena
       ImGui::EndDisabled();
     }
   }
-  reference_csv_field(session, state, next);
+}
+
+void StudioPanel::running_weight_row(StudioSession& session, PanelState& state, Scenario& next) {
+  const ImGuiStyle& style = ImGui::GetStyle();
   ImGui::Text("Wx_run");
   tooltip("the running state weight's diagonal: theta omega P1 P2 i");
   const float w = field_width(kStateDim, ImGui::CalcTextSize("Wx_run").x + style.ItemSpacing.x, false);
@@ -523,7 +547,6 @@ void StudioPanel::tracking_rows(StudioSession& session, PanelState& state, Scena
     number_field(session, state, "##" + name, &next.Wx_run[k], "%.4g");
     tooltip((name + " (type a weight >= 0; Enter or a click elsewhere applies it)").c_str());
   }
-  ImGui::EndDisabled();
 }
 
 // The reference CSV's path: read when the field loses focus or on Enter; a file that

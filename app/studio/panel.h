@@ -83,7 +83,11 @@ class StudioPanel {
   // kind, parameters and the running weight Wx_run), every field always drawn and
   // greyed out where it does not apply, so that nothing moves with the choice.
   void tracking_rows(StudioSession& session, PanelState& state, Scenario& next);
+  void task_kind_row(PanelState& state, Scenario& next, bool tracking);
+  void reference_kind_row(StudioSession& session, PanelState& state, Scenario& next);
+  void reference_parameter_rows(StudioSession& session, PanelState& state, Scenario& next);
   void reference_csv_field(StudioSession& session, PanelState& state, Scenario& next);
+  void running_weight_row(StudioSession& session, PanelState& state, Scenario& next);
   void cost_section(PanelState& state, Scenario& next);
   void plant_section(StudioSession& session, PanelState& state, Scenario& next);
   void disturbance_section(StudioSession& session, PanelState& state, Scenario& next);
