@@ -1,6 +1,7 @@
 // The studio's incremental stepper against the batch simulator it must agree with:
 // stepped in lockstep, a trial is run_closed_loop's run, step for step and bit for bit,
-// in all three run modes (MPC re-plans on a planner thread); stepped in real time it
+// in all three run modes (MPC re-plans on a planner thread), and under MPC on a
+// tracking task (the reference shifted alike); stepped in real time it
 // never posts an MPC request while one is still unanswered; and the time bookkeeping
 // of advance() (remainder carried, at most max_steps) holds.
 #include <gtest/gtest.h>
@@ -22,7 +23,16 @@ struct Fixture {
   PlannerThread main_planner;
   std::shared_ptr<const PublishedPlan> plan;
 
-  explicit Fixture(RunMode mode) {
+  // tracking: a 2 Hz sine with the gait task's running weight, so that every MPC
+  // re-plan's reference is shifted to its step (sim/control_law.h) in both steppers.
+  explicit Fixture(RunMode mode, bool tracking = false) {
+    if (tracking) {
+      scenario.reference.kind = ReferenceKind::kSine;
+      scenario.reference.amplitude = 0.2;
+      scenario.reference.frequency_hz = 2.0;
+      scenario.reference.offset = -0.5;
+      scenario.Wx_run = State(200.0, 0.5, 0.0, 0.0, 0.0);
+    }
     scenario.run.mode = mode;
     scenario.run.replan_every = 3;
     scenario.run.disturbance = {Disturbance::Kind::kImpulse, 0.55, 3.0, 0.05};
@@ -54,10 +64,7 @@ void run_lockstep(LiveSimulation& sim, PlannerThread& mpc, int steps) {
   }
 }
 
-class LockstepTrial : public ::testing::TestWithParam<RunMode> {};
-
-TEST_P(LockstepTrial, EqualsRunClosedLoopStepForStep) {
-  Fixture f(GetParam());
+void expect_lockstep_equals_closed_loop(const Fixture& f, RunMode mode) {
   ASSERT_TRUE(f.plan) << "the plan did not arrive";
   const ClosedLoopResult expected = f.reference();
   ASSERT_EQ(expected.steps.size(), 80u) << "0.8 s at dt 0.01, beyond the 0.5 s horizon";
@@ -76,10 +83,25 @@ TEST_P(LockstepTrial, EqualsRunClosedLoopStepForStep) {
     ASSERT_EQ(a.disturbance, b.disturbance) << k;
   }
   for (int i = 0; i < kStateDim; ++i) EXPECT_EQ(sim.state()[i], expected.final_state[i]);
-  if (GetParam() == RunMode::kMpc) {
+  if (mode == RunMode::kMpc) {
     EXPECT_EQ(sim.mpc_stats().replans, expected.replans);
     EXPECT_GT(sim.mpc_stats().replans, 20);
   }
+}
+
+class LockstepTrial : public ::testing::TestWithParam<RunMode> {};
+
+TEST_P(LockstepTrial, EqualsRunClosedLoopStepForStep) {
+  expect_lockstep_equals_closed_loop(Fixture(GetParam()), GetParam());
+}
+
+// Tracking under MPC: the studio's re-plans (on a planner thread, with its workspace)
+// and run_closed_loop's (with its own) shift the reference alike, step for step.
+TEST(LiveSimulation, TrackingMpcEqualsRunClosedLoopStepForStep) {
+  const Fixture f(RunMode::kMpc, true);
+  ASSERT_TRUE(f.plan);
+  ASSERT_TRUE(f.plan->request.problem.tracks());
+  expect_lockstep_equals_closed_loop(f, RunMode::kMpc);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, LockstepTrial,
