@@ -462,7 +462,7 @@ void StudioPanel::reference_kind_row(StudioSession& session, PanelState& state, 
   ImGui::Text("reference");
   ImGui::SameLine();
   ReferenceKind kind = r.kind;
-  const std::pair<const char*, ReferenceKind> kinds[] = {{"hold x_des", ReferenceKind::kConstant},
+  const std::pair<const char*, ReferenceKind> kinds[] = {{"hold", ReferenceKind::kConstant},
                                                          {"sine", ReferenceKind::kSine},
                                                          {"chirp", ReferenceKind::kChirp},
                                                          {"csv", ReferenceKind::kCsv}};
@@ -470,6 +470,7 @@ void StudioPanel::reference_kind_row(StudioSession& session, PanelState& state, 
     if (option != ReferenceKind::kConstant) ImGui::SameLine();
     radio(label, &kind, option);
     note(state, std::string("reference ") + label);
+    if (option == ReferenceKind::kConstant) tooltip("x_des at every knot, weighted by Wx_run");
   }
   if (kind != r.kind) {
     Reference chosen = reference_by_kind_[static_cast<int>(kind)];
@@ -556,8 +557,8 @@ void StudioPanel::reference_csv_field(StudioSession& session, PanelState& state,
   ImGui::TextUnformatted("csv");
   ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
-  ImGui::InputText("##reference csv", &csv_draft_);
-  note(state, "reference csv");
+  ImGui::InputText("##csv path", &csv_draft_);
+  note(state, "csv path");
   tooltip("a CSV of t,theta[,omega] covering the horizon (assets/gait/ankle_gait.csv)");
   const bool edited = ImGui::IsItemDeactivated();
   if (!ImGui::IsItemActive() && !edited && r.kind == ReferenceKind::kCsv) csv_draft_ = r.path;
