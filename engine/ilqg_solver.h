@@ -44,10 +44,23 @@ class IlqgSolver {
   using FeedbackGain = typename D::FeedbackGain;
   using ControlHessian = typename D::ControlHessian;
 
-  IlqgSolver(Plant<NX, NU>& dynamics, const Problem<NX, NU>& problem, const IlqgOptions& options)
+  IlqgSolver(Plant<NX, NU>& dynamics, const Problem<NX, NU>& problem, const IlqgOptions& options,
+             IlqgWorkspace<NX, NU>* workspace = nullptr)
       : dynamics_(dynamics), problem_(problem), cost_(*problem.cost), options_(options),
-        n_(problem.horizon), A_(n_), B_(n_), feedforward_(n_, Control::Zero()),
-        gains_(n_, FeedbackGain::Zero()) {}
+        n_(problem.horizon), workspace_(workspace) {
+    // The workspace's buffers are taken for the solve (a swap, no copy) and given back
+    // by the destructor; the members stay plain vectors, so the loops reach them as before.
+    if (workspace_) swap_workspace();
+    A_.resize(n_);
+    B_.resize(n_);
+    feedforward_.assign(n_, Control::Zero());
+    gains_.assign(n_, FeedbackGain::Zero());
+  }
+  ~IlqgSolver() {
+    if (workspace_) swap_workspace();
+  }
+  IlqgSolver(const IlqgSolver&) = delete;
+  IlqgSolver& operator=(const IlqgSolver&) = delete;
 
   IlqgResult<NX, NU> solve(const std::vector<Control>& initial_controls,
                    const std::vector<State>* initial_states);
@@ -65,12 +78,21 @@ class IlqgSolver {
   void increase_mu();
   void decrease_mu();
   void finish(IlqgTermination reason, bool derivatives_current);
+  void swap_workspace() {
+    A_.swap(workspace_->A);
+    B_.swap(workspace_->B);
+    feedforward_.swap(workspace_->feedforward);
+    gains_.swap(workspace_->gains);
+    trial_states_.swap(workspace_->trial_states);
+    trial_controls_.swap(workspace_->trial_controls);
+  }
 
   Plant<NX, NU>& dynamics_;
   const Problem<NX, NU>& problem_;
   const Cost<NX, NU>& cost_;
   const IlqgOptions& options_;
   const int n_;
+  IlqgWorkspace<NX, NU>* const workspace_;  // lends the vectors below for the solve, or null
   std::vector<StateMatrix> A_;
   std::vector<ControlMatrix> B_;
   std::vector<Control> feedforward_;
@@ -335,7 +357,7 @@ IlqgResult<NX, NU> IlqgSolver<NX, NU>::solve(const std::vector<Control>& initial
   if (!finite) {
     finish(IlqgTermination::kNonFiniteStart, false);
     result_.solve_ms = ms_since(start_time);
-    return result_;
+    return std::move(result_);  // the solver is done: no copy of the plan
   }
   result_.cost = cost_.total(plan.states, plan.controls);
   result_.cost_history.push_back(result_.cost);
@@ -398,7 +420,7 @@ IlqgResult<NX, NU> IlqgSolver<NX, NU>::solve(const std::vector<Control>& initial
   // A_, B_ still belong to the final trajectory unless it changed since the last pass.
   finish(reason, !need_derivatives);
   result_.solve_ms = ms_since(start_time);
-  return result_;
+  return std::move(result_);
 }
 
 }  // namespace ilqg_detail
@@ -418,8 +440,8 @@ std::vector<typename Dims<NX, NU>::State> rollout(Plant<NX, NU>& dynamics,
 template <int NX, int NU>
 IlqgResult<NX, NU> solve_ilqg(Plant<NX, NU>& dynamics, const Problem<NX, NU>& problem,
                               const std::vector<typename Dims<NX, NU>::Control>& initial_controls,
-                              const IlqgOptions& options) {
-  return ilqg_detail::IlqgSolver<NX, NU>(dynamics, problem, options).solve(initial_controls, nullptr);
+                              const IlqgOptions& options, IlqgWorkspace<NX, NU>* workspace) {
+  return ilqg_detail::IlqgSolver<NX, NU>(dynamics, problem, options, workspace).solve(initial_controls, nullptr);
 }
 
 template <int NX, int NU>
@@ -434,7 +456,7 @@ IlqgResult<NX, NU> solve_fddp(Plant<NX, NU>& dynamics, const Problem<NX, NU>& pr
 #define HAS_ENGINE_INSTANTIATE_ILQG(NX, NU)                                                        \
   template IlqgResult<NX, NU> solve_ilqg<NX, NU>(Plant<NX, NU>&, const Problem<NX, NU>&,           \
                                                  const std::vector<Dims<NX, NU>::Control>&,         \
-                                                 const IlqgOptions&);                               \
+                                                 const IlqgOptions&, IlqgWorkspace<NX, NU>*);       \
   template IlqgResult<NX, NU> solve_fddp<NX, NU>(Plant<NX, NU>&, const Problem<NX, NU>&,           \
                                                  const std::vector<Dims<NX, NU>::State>&,           \
                                                  const std::vector<Dims<NX, NU>::Control>&,         \
