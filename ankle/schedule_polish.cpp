@@ -59,8 +59,8 @@ void add_switch_shifts(const PlantParameters& p, const Tried& t, std::vector<Fli
   for (int muscle = 0; muscle < 2; ++muscle) {
     for (int k = 2; k < N; ++k) {
       if (t.schedule[k][muscle] == t.schedule[k - 1][muscle]) continue;
-      runs->push_back({muscle, k - 1, k - 1, std::abs(string_margin_at(p, muscle, states[k - 1]))});
-      runs->push_back({muscle, k, k, std::abs(string_margin_at(p, muscle, states[k]))});
+      runs->push_back({muscle, k - 1, k - 1, std::abs(string_margins(p, states[k - 1])[muscle])});
+      runs->push_back({muscle, k, k, std::abs(string_margins(p, states[k])[muscle])});
     }
   }
 }

@@ -3,20 +3,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "model/muscle.h"
 
 namespace has {
-
-double string_margin_at(const PlantParameters& p, int muscle, const State& x) {
-  // Muscle 1 wraps the side that lengthens with +theta, muscle 2 the other (model/muscle.h).
-  const double length = (muscle == 0 ? 1.0 : -1.0) * p.r * x[kTheta];
-  return string_margin(p, x[muscle == 0 ? kP1 : kP2], length);
-}
 
 TautSchedule hard_schedule(const PlantParameters& p, const std::vector<State>& states) {
   TautSchedule schedule(states.empty() ? 0 : states.size() - 1);
   for (std::size_t k = 0; k < schedule.size(); ++k) {
-    for (int m = 0; m < 2; ++m) schedule[k][m] = string_margin_at(p, m, states[k]) >= 0.0;
+    const std::array<double, 2> margins = string_margins(p, states[k]);
+    for (int m = 0; m < 2; ++m) schedule[k][m] = margins[m] >= 0.0;
   }
   return schedule;
 }

@@ -15,15 +15,12 @@
 
 #include "ankle/dynamics_model.h"
 #include "model/reference_dynamics.h"
+#include "model/string_margins.h"
 
 namespace has {
 
 // taut[k][m]: the string of muscle m (0 or 1) is taut at knot k (horizon entries).
 using TautSchedule = std::vector<std::array<bool, 2>>;
-
-// The string margin of muscle m (model/muscle.h) at x: linear in the state,
-// L0 keps P_m -+ r theta. Taut under the hard law while >= 0.
-double string_margin_at(const PlantParameters& p, int muscle, const State& x);
 
 // The hard law's flags along `states` (N + 1 states; N entries, one per step).
 TautSchedule hard_schedule(const PlantParameters& p, const std::vector<State>& states);

@@ -43,8 +43,9 @@ TEST(ScheduledDynamics, EqualsTheHardLawInItsOwnModeAndDiffersInTheOther) {
   for (int trial = 0; trial < 200; ++trial) {
     const State x = random_state(rng);
     const Control u = random_control(rng);
-    if (std::abs(string_margin_at(p, 0, x)) < 1e-3 || std::abs(string_margin_at(p, 1, x)) < 1e-3) continue;
-    const std::array<bool, 2> own = {string_margin_at(p, 0, x) >= 0.0, string_margin_at(p, 1, x) >= 0.0};
+    const std::array<double, 2> margins = string_margins(p, x);
+    if (std::abs(margins[0]) < 1e-3 || std::abs(margins[1]) < 1e-3) continue;
+    const std::array<bool, 2> own = {margins[0] >= 0.0, margins[1] >= 0.0};
     // Knot 3 in x's own mode, knot 4 with muscle 1's string in the other.
     TautSchedule schedule(6, std::array<bool, 2>{false, false});
     schedule[3] = own;
@@ -87,7 +88,7 @@ TEST(ScheduleRows, AreTheStringMarginsOnTheModesSide) {
   for (const auto& row : rows) {
     const int m = static_cast<int>(&row - rows.data()) % 2;
     const double sign = schedule[static_cast<std::size_t>(row.knot)][m] ? 1.0 : -1.0;
-    EXPECT_NEAR(row.a.dot(x) - row.b, sign * string_margin_at(p, m, x) - 1e-6, 1e-14);
+    EXPECT_NEAR(row.a.dot(x) - row.b, sign * string_margins(p, x)[m] - 1e-6, 1e-14);
   }
 }
 
