@@ -9,6 +9,7 @@
 // the hard law they are not (see HardLawPlan below).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -131,12 +132,29 @@ INSTANTIATE_TEST_SUITE_P(SmoothLaw, FeedbackUnderMismatch, ::testing::ValuesIn(f
 // The known miss (docs/reproduction.md): with 20 % weaker muscles alone, Case 2's
 // nominal plan ends 22 off (terminal cost) open loop and 34 off with its feedback: the
 // policy saturates against the box and its linear correction makes things worse. The
-// target is within reach of that plant (plan_best on its own parameters, smooth law,
-// ends with a terminal cost below 0.018, i.e. within 0.01 rad and 0.02 rad/s), so this
-// is a limit of the linear policy, not of the actuator. Listed as disabled in every run;
+// target is within reach of that plant (TheKnownMissIsWithinReachOfItsOwnPlan below), so
+// this is a limit of the linear policy, not of the actuator. Listed as disabled in every run;
 // --gtest_also_run_disabled_tests checks it.
 INSTANTIATE_TEST_SUITE_P(DISABLED_KnownMiss, FeedbackUnderMismatch, ::testing::ValuesIn(feedback_cases(true)),
                          param_name);
+
+// What makes the miss above the policy's and not the actuator's: a plan made for the
+// weaker plant (plan_best on its own parameters, smooth law) reaches the target, i.e.
+// ends within 0.01 rad and 0.02 rad/s (test_paper_findings' "reaches the target"; with
+// Wx = diag(100, 20) a terminal cost below 100 * 1e-4 + 20 * 4e-4 = 0.018 at most).
+TEST(FeedbackUnderMismatch, TheKnownMissIsWithinReachOfItsOwnPlan) {
+  for (const Params& miss : feedback_cases(true)) {
+    const auto& [x0, set, which] = miss;
+    PlantParameters p = test::nominal_parameters();
+    mismatches()[which].edit(&p);
+    const AnalyticDynamics model = test::analytic_dynamics(SlackLaw::kSmooth, kWidth, DiscreteScheme::kMujocoEuler, p);
+    const OptimalControlProblem problem = test::paper_problem(x0, set);
+    const PlanResult own = plan_best(model, problem, SlackLaw::kSmooth, kWidth);
+    const State& x = own.best.plan.states.back();
+    EXPECT_LT(std::abs(x[kTheta]), 0.01) << mismatches()[which].name;
+    EXPECT_LT(std::abs(x[kOmega]), 0.02) << mismatches()[which].name;
+  }
+}
 
 TEST(FeedbackUnderMismatch, NominalPlantReproducesThePlanWithOrWithoutFeedback) {
   // On the plant the plan was made for, x stays on the plan and the feedback is silent.
