@@ -15,6 +15,7 @@ class AnalyticDynamics final : public DynamicsModel {
   double dt() const override { return dt_; }
   void set_slack(SlackLaw law, double width) override;
   std::unique_ptr<DynamicsModel> clone_model() const override;
+  std::optional<ReferencePlant> reference_plant() const override { return ReferencePlant{params_, scheme_, dt_}; }
 
   const PlantParameters& parameters() const { return params_; }
   DiscreteScheme scheme() const { return scheme_; }

@@ -3,9 +3,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "ankle/analytic_dynamics.h"
 
@@ -127,6 +129,14 @@ std::vector<ActuatorSet> other_sets(ActuatorSet set) {
   return others;
 }
 
+// A finished start of the requested set, kept for the mode-schedule polish.
+struct Candidate {
+  std::size_t index = 0;
+  std::string label;
+  double cost = 0.0;
+  std::vector<Control> controls;
+};
+
 // The requested set's finished starts, the best so far, and the anytime publication,
 // guarded for the solving threads.
 class Outcome {
@@ -141,6 +151,7 @@ class Outcome {
     result_.budget_exhausted |= r.termination == IlqgTermination::kTimeBudget;
     if (r.termination == IlqgTermination::kCancelled) return;
     result_.starts.push_back({label, r.cost, solved.iterations, r.termination});
+    if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls});
     if (have_best_ && !beats(r, index, result_.best, best_index_)) return;
     have_best_ = true;
     best_index_ = index;
@@ -150,6 +161,22 @@ class Outcome {
       result_.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
       hooks_.on_improvement(result_);
     }
+  }
+
+  // The `count` cheapest finished starts (listed order breaks ties), one per distinct
+  // cost: starts that converged to the same plan are polished once.
+  std::vector<Candidate> cheapest(std::size_t count) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
+      return a.cost < b.cost || (a.cost == b.cost && a.index < b.index);
+    });
+    std::vector<Candidate> chosen;
+    for (Candidate& c : candidates_) {
+      if (chosen.size() == count) break;
+      if (!chosen.empty() && std::abs(c.cost - chosen.back().cost) <= 1e-9 * std::abs(c.cost)) continue;
+      chosen.push_back(std::move(c));
+    }
+    return chosen;
   }
 
   PlanResult take() {
@@ -164,6 +191,7 @@ class Outcome {
   PlanResult result_;
   bool have_best_ = false;
   std::size_t best_index_ = 0;
+  std::vector<Candidate> candidates_;
 };
 
 // The best finished start of one sibling set (phase one of a plan with cross starts).
@@ -210,34 +238,71 @@ PlanResult single_start(const DynamicsModel& dynamics, const OptimalControlProbl
   return outcome.take();
 }
 
-// The last stage under the hard law: the best plan polished over mode schedules, then
-// one hard-law solve from the polish's controls, which gives the plan its gains (and
-// may descend further). Kept only when cheaper than the best so far.
-void polish_best(const DynamicsModel& dynamics, const OptimalControlProblem& problem,
-                 const EscapeOptions& options, const PlanHooks& hooks, Clock::time_point start,
-                 PlanResult* result) {
-  const auto* analytic = dynamic_cast<const AnalyticDynamics*>(&dynamics);
-  if (analytic == nullptr || result->cancelled || result->budget_exhausted || !usable(result->best)) return;
-  const std::string label = "mode polish of " + result->best_start;
-  const IlqgOptions ilqg = with_hooks(options, hooks, start, label);
-  SchedulePolishOptions polish_options = options.mode_polish;
-  polish_options.solve.ilqg.deadline = ilqg.deadline;
-  polish_options.solve.ilqg.cancel = ilqg.cancel;
-  polish_options.solve.ilqg.on_iteration = ilqg.on_iteration;
-  const SchedulePolishResult polished = polish_schedule(*analytic, problem, result->best.plan.controls, polish_options);
+// One candidate polished over mode schedules on the reference model, then one
+// hard-law solve of the back-end from the polish's controls, which gives the plan its
+// gains (and may descend further).
+Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& reference,
+                        const OptimalControlProblem& problem, const Candidate& candidate,
+                        const SchedulePolishOptions& polish, const IlqgOptions& ilqg) {
+  SchedulePolishOptions options = polish;
+  options.solve.ilqg.deadline = ilqg.deadline;
+  options.solve.ilqg.cancel = ilqg.cancel;
+  options.solve.ilqg.on_iteration = ilqg.on_iteration;
+  const SchedulePolishResult polished = polish_schedule(reference, problem, candidate.controls, options);
   std::unique_ptr<DynamicsModel> hard = dynamics.clone_model();
   hard->set_slack(SlackLaw::kHard, 0.0);
-  IlqgResult final_solve = solve_ilqg(*hard, problem, polished.controls, ilqg);
-  result->cancelled |= final_solve.termination == IlqgTermination::kCancelled;
-  result->budget_exhausted |= final_solve.termination == IlqgTermination::kTimeBudget;
-  if (final_solve.termination == IlqgTermination::kCancelled) return;
-  result->starts.push_back({label, final_solve.cost, polished.iterations + final_solve.iterations,
-                            final_solve.termination});
-  if (!usable(final_solve) || !(final_solve.cost < result->best.cost)) return;
-  result->best = std::move(final_solve);
-  result->best_start = label;
-  result->total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  if (hooks.on_improvement) hooks.on_improvement(*result);
+  Solved solved;
+  solved.result = solve_ilqg(*hard, problem, polished.controls, ilqg);
+  solved.iterations = polished.iterations + solved.result.iterations;
+  return solved;
+}
+
+// The last stage under the hard law: the cheapest distinct starts polished at once on
+// the pool (the best plan's basin is not always the best known's), each reported as
+// "mode polish of <start>" and kept only when cheaper than the best so far. Back-ends
+// without a reference model are not polished.
+void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem& problem,
+                     const std::vector<Candidate>& candidates, const EscapeOptions& options,
+                     const PlanHooks& hooks, ThreadPool& pool, Clock::time_point start, PlanResult* result) {
+  const std::optional<ReferencePlant> plant = dynamics.reference_plant();
+  if (!plant || candidates.empty() || result->cancelled || result->budget_exhausted || !usable(result->best)) return;
+  const AnalyticDynamics reference(plant->parameters, plant->scheme, plant->dt);
+  std::vector<Solved> polished(candidates.size());
+  std::mutex mutex;  // the anytime publication of a polish that beats the best so far
+  double published = result->best.cost;
+  {
+    TaskGroup group(pool);
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      group.run([&, k] {
+        const std::string label = "mode polish of " + candidates[k].label;
+        polished[k] = polish_candidate(dynamics, reference, problem, candidates[k], options.mode_polish,
+                                       with_hooks(options, hooks, start, label));
+        const IlqgResult& r = polished[k].result;
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!hooks.on_improvement || !usable(r) || !(r.cost < published)) return;
+        published = r.cost;
+        PlanResult so_far = *result;
+        so_far.starts.push_back({label, r.cost, polished[k].iterations, r.termination});
+        so_far.best = r;
+        so_far.best_start = label;
+        so_far.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        hooks.on_improvement(so_far);
+      });
+    }
+    group.wait();
+  }
+  // Kept in the candidates' order, whatever order the polishes finished in.
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    IlqgResult& r = polished[k].result;
+    result->cancelled |= r.termination == IlqgTermination::kCancelled;
+    result->budget_exhausted |= r.termination == IlqgTermination::kTimeBudget;
+    if (r.termination == IlqgTermination::kCancelled) continue;
+    const std::string label = "mode polish of " + candidates[k].label;
+    result->starts.push_back({label, r.cost, polished[k].iterations, r.termination});
+    if (!usable(r) || !(r.cost < result->best.cost)) continue;
+    result->best = std::move(r);
+    result->best_start = label;
+  }
 }
 
 }  // namespace
@@ -296,6 +361,9 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
     });
   }
   phase_two.wait();
+  const std::vector<Candidate> candidates =
+      law == SlackLaw::kHard && options.mode_polish.enabled ? outcome.cheapest(options.polished_starts)
+                                                            : std::vector<Candidate>{};
   PlanResult result = outcome.take();
   // Starts are reported in their listed order, whatever order they finished in.
   std::vector<StartReport> ordered;
@@ -304,8 +372,8 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
     for (const StartReport& r : result.starts) if (r.label == "from " + std::string(to_string(other))) ordered.push_back(r);
   }
   result.starts = std::move(ordered);
-  if (law == SlackLaw::kHard && options.mode_polish.enabled) {
-    polish_best(dynamics, problem, options, hooks, start, &result);
+  if (!candidates.empty()) {
+    polish_cheapest(dynamics, problem, candidates, options, hooks, pool, start, &result);
     result.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   }
   return result;

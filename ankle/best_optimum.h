@@ -11,8 +11,8 @@
 //    solutions of the other actuator sets projected onto this one's mask (warm starts
 //    that make the hybrid never worse than either single set). A warm start is
 //    already a plan under the requested law, so it skips the continuation.
-// Under the hard law the best of them is finally polished over mode schedules
-// (ankle/schedule_polish.h), reported as the start "mode polish of <its start>".
+// Under the hard law the cheapest few of them are finally polished over mode schedules
+// (ankle/schedule_polish.h), each reported as the start "mode polish of <its start>".
 // Every start of every set is one task on a shared ThreadPool. The plan is anytime:
 // each time the best plan so far improves, PlanHooks::on_improvement sees it.
 #pragma once
@@ -45,12 +45,12 @@ struct EscapeOptions {
   double stage_cost_tolerance = 1e-5;
   int stage_max_iterations = 60;
   IlqgOptions ilqg;                                // the final stage, under the requested law
-  // Under the hard law, the best plan is then polished over mode schedules
-  // (ankle/schedule_polish.h) and solved once more under the hard law from the
-  // polish's controls (for its gains); kept only when cheaper. The analytic back-end
-  // only: the rows need the plant's parameters, which the MuJoCo back-end keeps in
-  // its MJCF.
+  // Under the hard law, the cheapest `polished_starts` distinct plans are then
+  // polished over mode schedules (ankle/schedule_polish.h) on the back-end's reference
+  // model (DynamicsModel::reference_plant), each solved once more under the hard law
+  // by the back-end from the polish's controls (for its gains); kept only when cheaper.
   SchedulePolishOptions mode_polish;
+  int polished_starts = 3;
   // Wall-clock budget of the whole plan in ms (0: none). When it ends the search, the
   // best plan found so far is returned with PlanResult::budget_exhausted set.
   double budget_ms = 0.0;

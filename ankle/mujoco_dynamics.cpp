@@ -51,6 +51,10 @@ void MujocoDynamics::set_slack(SlackLaw law, double width) {
   }
 }
 
+std::optional<ReferencePlant> MujocoDynamics::reference_plant() const {
+  return ReferencePlant{read_plant_parameters(model_.get()), DiscreteScheme::kMujocoEuler, model_->opt.timestep};
+}
+
 std::unique_ptr<DynamicsModel> MujocoDynamics::clone_model() const {
   return std::unique_ptr<DynamicsModel>(new MujocoDynamics(Unchecked{}, model_.get()));
 }

@@ -25,6 +25,9 @@ class MujocoDynamics final : public DynamicsModel {
   double dt() const override { return model_->opt.timestep; }
   void set_slack(SlackLaw law, double width) override;
   std::unique_ptr<DynamicsModel> clone_model() const override;
+  // The MJCF's parameters under the reference's kMujocoEuler scheme (what mj_step does
+  // here, checked in tests/model against MuJoCo).
+  std::optional<ReferencePlant> reference_plant() const override;
 
  private:
   struct Unchecked {};

@@ -13,6 +13,7 @@
 #include "ankle/mujoco_dynamics.h"
 #include "model/string_margins.h"
 #include "paper_problem.h"
+#include "../model/distinct_plant.h"
 
 namespace has {
 namespace {
@@ -108,6 +109,38 @@ TEST(MujocoBackend, LeavesTheCallersModelAloneAndUsesThePlanDt) {
   const State x(0.3, -0.2, 0.4, 0.1, 0.2);
   const Control u(0.5, 0.2, -0.4);
   EXPECT_LT((dynamics.step(x, u) - analytic.step(x, u)).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// The MuJoCo back-end's reference plant (what plan_best polishes its mode schedules
+// on) is the MJCF's own plant: on a model carrying the distinct parameters, at the
+// plan's dt (not the MJCF's timestep), its analytic step is MuJoCo's step under the
+// hard law through every branch (each string slack, the motor saturated both ways).
+// It would catch the nominal parameters, the MJCF's timestep or the explicit Euler
+// scheme taken instead.
+TEST(MujocoBackend, ItsReferencePlantIsTheMjcfsPlantAtThePlanDt) {
+  ModelPtr model = load_ankle_model(default_model_path());
+  write_plant_parameters(test::distinct_parameters(), model.get());
+  MujocoDynamics mujoco(model.get(), 0.004);
+  mujoco.set_slack(SlackLaw::kHard, 0.0);
+  const std::optional<ReferencePlant> plant = mujoco.reference_plant();
+  ASSERT_TRUE(plant.has_value());
+  EXPECT_EQ(plant->dt, 0.004);
+  EXPECT_EQ(plant->scheme, DiscreteScheme::kMujocoEuler);
+  EXPECT_EQ(plant->parameters.alpha, test::distinct_parameters().alpha);
+  EXPECT_EQ(plant->parameters.Rp, test::distinct_parameters().Rp);
+  AnalyticDynamics reference(plant->parameters, plant->scheme, plant->dt);
+  reference.set_slack(SlackLaw::kHard, 0.0);
+  const Control u(0.7, 0.2, -0.6);
+  for (const State& x : test::branch_states()) {
+    EXPECT_LT((mujoco.step(x, u) - reference.step(x, u)).cwiseAbs().maxCoeff(), 1e-12);
+  }
+  // The analytic back-end's reference plant is itself.
+  const AnalyticDynamics analytic(test::distinct_parameters(), DiscreteScheme::kMujocoEuler, 0.004);
+  const std::optional<ReferencePlant> own = analytic.reference_plant();
+  ASSERT_TRUE(own.has_value());
+  EXPECT_EQ(own->scheme, DiscreteScheme::kMujocoEuler);
+  EXPECT_EQ(own->dt, 0.004);
+  EXPECT_EQ(own->parameters.keps, test::distinct_parameters().keps);
 }
 
 TEST(MujocoBackend, ControlsOutsideTheBoxAreNotClamped) {

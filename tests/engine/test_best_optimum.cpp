@@ -67,14 +67,22 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
   EXPECT_TRUE(labelled) << best.best_start;
   // The zero start, the co-contraction start (valves enabled), two random starts, the
   // straight line and the two siblings, in that order; under the hard law then the
-  // mode polish of the best of them (ankle/schedule_polish.h), never under the smooth.
+  // mode polishes of the cheapest distinct ones (ankle/schedule_polish.h, one to
+  // EscapeOptions::polished_starts of them), never under the smooth.
   const bool hard = law == SlackLaw::kHard;
+  const std::size_t listed = control_enabled(set, kValve1) ? 7u : 6u;
   EXPECT_EQ(best.starts.front().label, "zero");
-  EXPECT_EQ(best.starts.size(), (control_enabled(set, kValve1) ? 7u : 6u) + (hard ? 1u : 0u));
-  const std::string& last_sibling = best.starts[best.starts.size() - (hard ? 2 : 1)].label;
-  EXPECT_EQ(last_sibling.rfind("from ", 0), 0u) << last_sibling;
+  ASSERT_GE(best.starts.size(), listed);
+  EXPECT_EQ(best.starts[listed - 1].label.rfind("from ", 0), 0u) << best.starts[listed - 1].label;
+  const std::size_t polishes = best.starts.size() - listed;
   if (hard) {
-    EXPECT_EQ(best.starts.back().label.rfind("mode polish of ", 0), 0u) << best.starts.back().label;
+    EXPECT_GE(polishes, 1u);
+    EXPECT_LE(polishes, static_cast<std::size_t>(EscapeOptions{}.polished_starts));
+    for (std::size_t k = listed; k < best.starts.size(); ++k) {
+      EXPECT_EQ(best.starts[k].label.rfind("mode polish of ", 0), 0u) << best.starts[k].label;
+    }
+  } else {
+    EXPECT_EQ(polishes, 0u);
   }
 
   // Replayed through a fresh model with the requested law, the plan costs what it says

@@ -4,9 +4,12 @@
 // polish itself on the paper's problem.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <set>
+#include <string>
 #include <utility>
 
 #include "ankle/best_optimum.h"
@@ -213,16 +216,33 @@ TEST(SchedulePolish, ReachesTheCertificatesBestOnCase2Pneumatic) {
   EXPECT_LE(r.cost, 0.0259777 * 1.001);
 }
 
-// plan_best's last stage under the hard law: the polished plan is the result, its
-// start listed by the name it reports, its trajectory the hard law's rollout of its
-// controls (so the schedule's plant does not leak into the plan).
+// plan_best's last stage under the hard law: the cheapest distinct starts polished,
+// each listed after the starts by the name it reports; the polished plan is the
+// result, its trajectory the hard law's rollout of its controls (so the schedule's
+// plant does not leak into the plan).
 TEST(SchedulePolish, IsPlanBestsLastStageUnderTheHardLaw) {
   const OptimalControlProblem problem = test::paper_problem(kCase2, ActuatorSet::kPneumaticOnly);
   const AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);
-  const PlanResult r = plan_best(dynamics, problem, SlackLaw::kHard, 0.01);
+  const EscapeOptions options;
+  const PlanResult r = plan_best(dynamics, problem, SlackLaw::kHard, 0.01, options);
   EXPECT_EQ(r.best_start.rfind("mode polish of ", 0), 0u) << r.best_start;
-  EXPECT_EQ(r.starts.back().label, r.best_start);
-  EXPECT_EQ(r.starts.back().cost, r.best.cost);
+  const auto polished = std::find_if(r.starts.begin(), r.starts.end(), [](const StartReport& s) {
+    return s.label.rfind("mode polish of ", 0) == 0;
+  });
+  const long count = std::distance(polished, r.starts.end());
+  EXPECT_GE(count, 1);
+  EXPECT_LE(count, options.polished_starts);
+  std::set<std::string> sources;
+  for (auto it = polished; it != r.starts.end(); ++it) {
+    EXPECT_EQ(it->label.rfind("mode polish of ", 0), 0u) << "the polishes come last: " << it->label;
+    const std::string source = it->label.substr(std::string("mode polish of ").size());
+    EXPECT_TRUE(sources.insert(source).second) << "polished twice: " << source;
+    EXPECT_TRUE(std::any_of(r.starts.begin(), polished, [&](const StartReport& s) { return s.label == source; }))
+        << "not a listed start: " << source;
+  }
+  EXPECT_TRUE(std::any_of(polished, r.starts.end(), [&](const StartReport& s) {
+    return s.label == r.best_start && s.cost == r.best.cost;
+  }));
   EXPECT_LE(r.best.cost, 0.0259777 * 1.001);
   AnalyticDynamics fresh = test::analytic_dynamics(SlackLaw::kHard, 0.01);
   const std::vector<State> replay = rollout(fresh, problem.x0, r.best.plan.controls);
