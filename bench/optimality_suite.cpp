@@ -6,18 +6,24 @@
 //
 //   optimality_suite --out DIR [--count 200] [--seed 2011] [--first 0]
 //   optimality_suite --out DIR --summarise PART/results.csv ...
+//   optimality_suite --out DIR --reference OLD/results.csv ... [--count --first --seed]
 //
 // writes DIR/cases/NAME.json (each scenario, for `hybrid-studio plan` or `certify`),
 // DIR/results.csv (one row per scenario) and DIR/optimality.md (the summary table).
 // The second form writes the table of several parts' rows (scripts/optimality.sh runs
-// one part per core: IPOPT solves take turns inside a process).
+// one part per core: IPOPT solves take turns inside a process). The third runs the
+// plans only and measures each against the best cost recorded in earlier results
+// (the better of that run's plan and certificate): a quick check of a change to the
+// search, minutes instead of hours, that cannot see an optimum neither run found.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -138,6 +144,47 @@ std::vector<Row> read_rows(const std::vector<std::string>& files) {
   return rows;
 }
 
+// The plan and the certificate of one scenario.
+Row certified(const has::Scenario& scenario, const mjModel* m) {
+  Row row;
+  row.scenario = scenario;
+  const has::CertifyOutcome o = has::run_certify(scenario, m);
+  row.plan_cost = o.certificate.ilqg_cost;
+  row.certify_cost = o.certificate.best_cost;
+  row.plan_ms = o.plan_ms;
+  row.certify_ms = o.certify_ms;
+  row.plan_start = o.plan.result.best_start;
+  row.certify_start = o.certificate.best_start;
+  row.termination = std::string(has::to_string(o.plan.result.best.termination));
+  return row;
+}
+
+// The best cost recorded for each scenario in earlier results: min(plan, certificate).
+std::map<std::string, double> recorded_best(const std::vector<std::string>& files) {
+  std::map<std::string, double> best;
+  for (const Row& r : read_rows(files)) best[r.scenario.name] = std::min(r.plan_cost, r.certify_cost);
+  return best;
+}
+
+// The plan alone, its cost re-rolled on the certificate's model, against `best`.
+Row plan_against_record(const has::Scenario& scenario, const mjModel* m, const std::map<std::string, double>& best) {
+  const auto found = best.find(scenario.name);
+  if (found == best.end()) throw std::runtime_error("no recorded cost for " + scenario.name);
+  Row row;
+  row.scenario = scenario;
+  const auto begin = std::chrono::steady_clock::now();
+  const has::PlanOutcome plan = has::run_plan(scenario, m);
+  row.plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+  const has::TranscriptionProblem problem = has::make_transcription_problem(scenario, m);
+  const std::vector<has::Control>& u = plan.result.best.plan.controls;
+  row.plan_cost = has::transcription_cost(problem, has::roll_out(problem, problem.plant, u), u);
+  row.certify_cost = found->second;
+  row.plan_start = plan.result.best_start;
+  row.certify_start = "recorded";
+  row.termination = std::string(has::to_string(plan.result.best.termination));
+  return row;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"The optimality benchmark: default plans against the IPOPT certificate on random scenarios"};
   std::string out;
@@ -149,6 +196,9 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "Suite seed");
   std::vector<std::string> parts;
   app.add_option("--summarise", parts, "Write the table of these results.csv files instead of running");
+  std::vector<std::string> references;
+  app.add_option("--reference", references, "Plan only, against the best costs recorded in these results.csv files")
+      ->excludes("--summarise");
   CLI11_PARSE(app, argc, argv);
   try {
     if (!parts.empty()) {
@@ -160,20 +210,13 @@ int main(int argc, char** argv) {
     }
     has::ensure_output_folder(out + "/cases");
     const has::ModelPtr m = has::load_ankle_model(has::default_model_path());
+    const std::map<std::string, double> best = recorded_best(references);
     std::vector<Row> rows;
     std::string csv = "scenario,actuators,slack,backend,scheme,horizon_s,dt,plan_cost,best_certify_cost,ratio,plan_ms,certify_ms,plan_start,certify_start,plan_termination\n";
     for (int k = first; k < first + count; ++k) {
-      Row row;
-      row.scenario = has::random_scenario(seed, k);
-      has::save_scenario(row.scenario, out + "/cases/" + row.scenario.name + ".json");
-      const has::CertifyOutcome o = has::run_certify(row.scenario, m.get());
-      row.plan_cost = o.certificate.ilqg_cost;
-      row.certify_cost = o.certificate.best_cost;
-      row.plan_ms = o.plan_ms;
-      row.certify_ms = o.certify_ms;
-      row.plan_start = o.plan.result.best_start;
-      row.certify_start = o.certificate.best_start;
-      row.termination = std::string(has::to_string(o.plan.result.best.termination));
+      const has::Scenario scenario = has::random_scenario(seed, k);
+      has::save_scenario(scenario, out + "/cases/" + scenario.name + ".json");
+      const Row row = references.empty() ? certified(scenario, m.get()) : plan_against_record(scenario, m.get(), best);
       rows.push_back(row);
       csv += csv_row(row);
       std::printf("%s %-9s ratio %.5f  plan %.6g (%s, %.0f ms)  certify %.6g (%s, %.0f ms)\n", row.scenario.name.c_str(),

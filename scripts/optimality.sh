@@ -2,11 +2,18 @@
 # Regenerates docs/optimality.md's table: the default plan against the IPOPT
 # certificate on the seeded random suite (bench/optimality_suite.cpp), one part per
 # core (IPOPT solves take turns inside a process), then the summary of all parts.
-#   bash scripts/optimality.sh [COUNT [OUT]]      default: 200 scenarios into out/optimality
+#   bash scripts/optimality.sh [COUNT [OUT [REFERENCE]]]   default: 200 scenarios into out/optimality
+# With REFERENCE (an earlier run's results.csv) the plans only are run, each against
+# the best cost recorded there: a change to the search checked in minutes, not hours.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 count=${1:-200}
 out=${2:-out/optimality}
+reference=()
+if (($# >= 3)); then
+  [[ -f "$3" ]] || { echo "optimality: no reference results at $3" >&2; exit 1; }
+  reference=(--reference "$3")
+fi
 jobs=$(nproc)
 bash scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHAS_BUILD_BENCHMARKS=ON >/dev/null
@@ -20,7 +27,7 @@ for ((j = 0; j < jobs; ++j)); do
   first=$((j * per))
   n=$(( count - first < per ? count - first : per ))
   ((n > 0)) || continue
-  build/bench/optimality_suite --out "$out/part$j" --first "$first" --count "$n" > "$out/part$j.log" 2>&1 &
+  build/bench/optimality_suite --out "$out/part$j" --first "$first" --count "$n" "${reference[@]}" > "$out/part$j.log" 2>&1 &
   pids+=($!)
   parts+=("$out/part$j/results.csv")
 done
