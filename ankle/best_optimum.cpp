@@ -26,6 +26,11 @@ struct Start {
 struct Solved {
   IlqgResult result;
   int iterations = 0;
+  // The continuation's last smooth stage, before the requested law's solve: under the
+  // hard law its schedule can lie in a better basin than the hard solve ends in.
+  std::vector<Control> smooth_controls;
+  double smooth_cost = INFINITY;
+  double smooth_width = 0.0;
 };
 
 // A start whose rollout diverged has no cost to compare (it reports the initial 0):
@@ -63,6 +68,11 @@ Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalCont
       return solved;
     }
     controls = std::move(stage.plan.controls);
+    if (usable(stage)) {
+      solved.smooth_controls = controls;
+      solved.smooth_cost = stage.cost;
+      solved.smooth_width = w;
+    }
   }
   dynamics->set_slack(law, width);
   solved.result = guess ? solve_fddp(*dynamics, problem, start.states, controls, ilqg)
@@ -152,6 +162,11 @@ class Outcome {
     if (r.termination == IlqgTermination::kCancelled) return;
     result_.starts.push_back({label, r.cost, solved.iterations, r.termination});
     if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls});
+    if (!solved.smooth_controls.empty()) {
+      char stage[48];
+      std::snprintf(stage, sizeof stage, ", smooth %g", solved.smooth_width);
+      smooth_candidates_.push_back({index, label + stage, solved.smooth_cost, std::move(solved.smooth_controls)});
+    }
     if (have_best_ && !beats(r, index, result_.best, best_index_)) return;
     have_best_ = true;
     best_index_ = index;
@@ -163,19 +178,14 @@ class Outcome {
     }
   }
 
-  // The `count` cheapest finished starts (listed order breaks ties), one per distinct
-  // cost: starts that converged to the same plan are polished once.
-  std::vector<Candidate> cheapest(std::size_t count) {
+  // The `count` cheapest finished starts under the requested law and the
+  // `smooth_count` cheapest last smooth stages (under their own law), listed order
+  // breaking ties, one per distinct cost: starts that converged to the same plan are
+  // polished once.
+  std::vector<Candidate> cheapest(std::size_t count, std::size_t smooth_count) {
     std::lock_guard<std::mutex> lock(mutex_);
-    std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
-      return a.cost < b.cost || (a.cost == b.cost && a.index < b.index);
-    });
-    std::vector<Candidate> chosen;
-    for (Candidate& c : candidates_) {
-      if (chosen.size() == count) break;
-      if (!chosen.empty() && std::abs(c.cost - chosen.back().cost) <= 1e-9 * std::abs(c.cost)) continue;
-      chosen.push_back(std::move(c));
-    }
+    std::vector<Candidate> chosen = take_cheapest(&candidates_, count);
+    for (Candidate& c : take_cheapest(&smooth_candidates_, smooth_count)) chosen.push_back(std::move(c));
     return chosen;
   }
 
@@ -191,7 +201,20 @@ class Outcome {
   PlanResult result_;
   bool have_best_ = false;
   std::size_t best_index_ = 0;
-  std::vector<Candidate> candidates_;
+  std::vector<Candidate> candidates_, smooth_candidates_;
+
+  static std::vector<Candidate> take_cheapest(std::vector<Candidate>* from, std::size_t count) {
+    std::sort(from->begin(), from->end(), [](const Candidate& a, const Candidate& b) {
+      return a.cost < b.cost || (a.cost == b.cost && a.index < b.index);
+    });
+    std::vector<Candidate> chosen;
+    for (Candidate& c : *from) {
+      if (chosen.size() == count) break;
+      if (!chosen.empty() && std::abs(c.cost - chosen.back().cost) <= 1e-9 * std::abs(c.cost)) continue;
+      chosen.push_back(std::move(c));
+    }
+    return chosen;
+  }
 };
 
 // The best finished start of one sibling set (phase one of a plan with cross starts).
@@ -362,7 +385,7 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
   }
   phase_two.wait();
   const std::vector<Candidate> candidates =
-      law == SlackLaw::kHard && options.mode_polish.enabled ? outcome.cheapest(options.polished_starts)
+      law == SlackLaw::kHard && options.mode_polish.enabled ? outcome.cheapest(options.polished_starts, options.polished_smooth_stages)
                                                             : std::vector<Candidate>{};
   PlanResult result = outcome.take();
   // Starts are reported in their listed order, whatever order they finished in.

@@ -11,8 +11,10 @@
 //    solutions of the other actuator sets projected onto this one's mask (warm starts
 //    that make the hybrid never worse than either single set). A warm start is
 //    already a plan under the requested law, so it skips the continuation.
-// Under the hard law the cheapest few of them are finally polished over mode schedules
-// (ankle/schedule_polish.h), each reported as the start "mode polish of <its start>".
+// Under the hard law the cheapest few of them, and the cheapest few of their
+// continuations' last smooth stages, are finally polished over mode schedules
+// (ankle/schedule_polish.h), each reported as the start "mode polish of <its start>"
+// or "mode polish of <its start>, smooth <width>".
 // Every start of every set is one task on a shared ThreadPool. The plan is anytime:
 // each time the best plan so far improves, PlanHooks::on_improvement sees it.
 #pragma once
@@ -51,6 +53,10 @@ struct EscapeOptions {
   // by the back-end from the polish's controls (for its gains); kept only when cheaper.
   SchedulePolishOptions mode_polish;
   int polished_starts = 3;
+  // ... and the cheapest distinct last smooth stages of the continuation, polished from
+  // their hard-law rollout (the certificate's smooth stages polished reach optima the
+  // hard-law solves miss).
+  int polished_smooth_stages = 3;
   // Wall-clock budget of the whole plan in ms (0: none). When it ends the search, the
   // best plan found so far is returned with PlanResult::budget_exhausted set.
   double budget_ms = 0.0;

@@ -67,8 +67,9 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
   EXPECT_TRUE(labelled) << best.best_start;
   // The zero start, the co-contraction start (valves enabled), two random starts, the
   // straight line and the two siblings, in that order; under the hard law then the
-  // mode polishes of the cheapest distinct ones (ankle/schedule_polish.h, one to
-  // EscapeOptions::polished_starts of them), never under the smooth.
+  // mode polishes of the cheapest distinct ones and of their last smooth stages
+  // (ankle/schedule_polish.h, one to EscapeOptions' polished_starts +
+  // polished_smooth_stages of them), never under the smooth.
   const bool hard = law == SlackLaw::kHard;
   const std::size_t listed = control_enabled(set, kValve1) ? 7u : 6u;
   EXPECT_EQ(best.starts.front().label, "zero");
@@ -77,7 +78,7 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
   const std::size_t polishes = best.starts.size() - listed;
   if (hard) {
     EXPECT_GE(polishes, 1u);
-    EXPECT_LE(polishes, static_cast<std::size_t>(EscapeOptions{}.polished_starts));
+    EXPECT_LE(polishes, static_cast<std::size_t>(EscapeOptions{}.polished_starts + EscapeOptions{}.polished_smooth_stages));
     for (std::size_t k = listed; k < best.starts.size(); ++k) {
       EXPECT_EQ(best.starts[k].label.rfind("mode polish of ", 0), 0u) << best.starts[k].label;
     }
