@@ -33,6 +33,10 @@ struct Solved {
   double smooth_width = 0.0;
 };
 
+bool stopped(const IlqgResult& r) {
+  return r.termination == IlqgTermination::kCancelled || r.termination == IlqgTermination::kTimeBudget;
+}
+
 // A start whose rollout diverged has no cost to compare (it reports the initial 0):
 // any finite plan beats it.
 bool usable(const IlqgResult& r) {
@@ -263,20 +267,29 @@ PlanResult single_start(const DynamicsModel& dynamics, const OptimalControlProbl
 
 // One candidate polished over mode schedules on the reference model, then one
 // hard-law solve of the back-end from the polish's controls, which gives the plan its
-// gains (and may descend further).
+// gains (and may descend further). That solve can leave the schedule's edge, and
+// the rollout's own schedule is then a new start: polished again while the cost falls
+// (at most `rounds` polishes).
 Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& reference,
                         const OptimalControlProblem& problem, const Candidate& candidate,
-                        const SchedulePolishOptions& polish, const IlqgOptions& ilqg) {
+                        const SchedulePolishOptions& polish, int rounds, const IlqgOptions& ilqg) {
   SchedulePolishOptions options = polish;
   options.solve.ilqg.deadline = ilqg.deadline;
   options.solve.ilqg.cancel = ilqg.cancel;
   options.solve.ilqg.on_iteration = ilqg.on_iteration;
-  const SchedulePolishResult polished = polish_schedule(reference, problem, candidate.controls, options);
   std::unique_ptr<DynamicsModel> hard = dynamics.clone_model();
   hard->set_slack(SlackLaw::kHard, 0.0);
   Solved solved;
-  solved.result = solve_ilqg(*hard, problem, polished.controls, ilqg);
-  solved.iterations = polished.iterations + solved.result.iterations;
+  std::vector<Control> controls = candidate.controls;
+  for (int round = 0; round < rounds; ++round) {
+    const SchedulePolishResult polished = polish_schedule(reference, problem, controls, options);
+    IlqgResult r = solve_ilqg(*hard, problem, polished.controls, ilqg);
+    solved.iterations += polished.iterations + r.iterations;
+    if (round > 0 && !(usable(r) && r.cost < solved.result.cost * (1.0 - 1e-9))) break;
+    solved.result = std::move(r);
+    if (!usable(solved.result) || stopped(solved.result)) break;
+    controls = solved.result.plan.controls;
+  }
   return solved;
 }
 
@@ -299,7 +312,7 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
       group.run([&, k] {
         const std::string label = "mode polish of " + candidates[k].label;
         polished[k] = polish_candidate(dynamics, reference, problem, candidates[k], options.mode_polish,
-                                       with_hooks(options, hooks, start, label));
+                                       options.polish_rounds, with_hooks(options, hooks, start, label));
         const IlqgResult& r = polished[k].result;
         std::lock_guard<std::mutex> lock(mutex);
         if (!hooks.on_improvement || !usable(r) || !(r.cost < published)) return;

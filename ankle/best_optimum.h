@@ -57,6 +57,9 @@ struct EscapeOptions {
   // their hard-law rollout (the certificate's smooth stages polished reach optima the
   // hard-law solves miss).
   int polished_smooth_stages = 3;
+  // Polishes per candidate: after the first, the finishing solve's plan is polished
+  // again while that lowers the cost.
+  int polish_rounds = 3;
   // Wall-clock budget of the whole plan in ms (0: none). When it ends the search, the
   // best plan found so far is returned with PlanResult::budget_exhausted set.
   double budget_ms = 0.0;
