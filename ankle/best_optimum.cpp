@@ -168,7 +168,7 @@ class Outcome {
     if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls});
     if (!solved.smooth_controls.empty()) {
       char stage[48];
-      std::snprintf(stage, sizeof stage, ", smooth %g", solved.smooth_width);
+      std::snprintf(stage, sizeof stage, " (smooth %g)", solved.smooth_width);
       smooth_candidates_.push_back({index, label + stage, solved.smooth_cost, std::move(solved.smooth_controls)});
     }
     if (have_best_ && !beats(r, index, result_.best, best_index_)) return;

@@ -14,7 +14,7 @@
 // Under the hard law the cheapest few of them, and the cheapest few of their
 // continuations' last smooth stages, are finally polished over mode schedules
 // (ankle/schedule_polish.h), each reported as the start "mode polish of <its start>"
-// or "mode polish of <its start>, smooth <width>".
+// or "mode polish of <its start> (smooth <width>)".
 // Every start of every set is one task on a shared ThreadPool. The plan is anytime:
 // each time the best plan so far improves, PlanHooks::on_improvement sees it.
 #pragma once

@@ -53,15 +53,21 @@ double percentile(std::vector<double> v, double p) {
   return v[k];
 }
 
+// Fields are split at commas when read back (read_rows): a label with one is refused.
+const std::string& csv_field(const std::string& text) {
+  if (text.find(',') != std::string::npos) throw std::runtime_error("a comma in the results field \"" + text + "\"");
+  return text;
+}
+
 std::string csv_row(const Row& r) {
   std::ostringstream out;
   const has::Scenario& s = r.scenario;
-  out << s.name << ',' << has::to_string(s.actuators) << ',' << (s.slack == has::SlackLaw::kHard ? "hard" : "smooth")
+  out << csv_field(s.name) << ',' << has::to_string(s.actuators) << ',' << (s.slack == has::SlackLaw::kHard ? "hard" : "smooth")
       << ',' << has::to_string(s.backend) << ',' << has::to_string(s.scheme) << ',' << has::format_double(s.horizon_s)
       << ',' << has::format_double(s.dt) << ',' << has::format_double(r.plan_cost) << ','
       << has::format_double(r.certify_cost) << ',' << has::format_double(r.ratio()) << ','
-      << has::format_double(r.plan_ms) << ',' << has::format_double(r.certify_ms) << ',' << r.plan_start << ','
-      << r.certify_start << ',' << r.termination << '\n';
+      << has::format_double(r.plan_ms) << ',' << has::format_double(r.certify_ms) << ',' << csv_field(r.plan_start)
+      << ',' << csv_field(r.certify_start) << ',' << csv_field(r.termination) << '\n';
   return out.str();
 }
 

@@ -235,10 +235,10 @@ TEST(SchedulePolish, IsPlanBestsLastStageUnderTheHardLaw) {
   std::set<std::string> sources;
   for (auto it = polished; it != r.starts.end(); ++it) {
     EXPECT_EQ(it->label.rfind("mode polish of ", 0), 0u) << "the polishes come last: " << it->label;
-    // "<start>" (its plan under the hard law) or "<start>, smooth W" (its last smooth stage)
+    // "<start>" (its plan under the hard law) or "<start> (smooth W)" (its last smooth stage)
     const std::string polished_plan = it->label.substr(std::string("mode polish of ").size());
     EXPECT_TRUE(sources.insert(polished_plan).second) << "polished twice: " << polished_plan;
-    const std::string source = polished_plan.substr(0, polished_plan.find(", smooth "));
+    const std::string source = polished_plan.substr(0, polished_plan.find(" (smooth "));
     EXPECT_TRUE(std::any_of(r.starts.begin(), polished, [&](const StartReport& s) { return s.label == source; }))
         << "not a listed start: " << source;
   }
