@@ -3,16 +3,19 @@
 # certificate on the seeded random suite (bench/optimality_suite.cpp), one part per
 # core (IPOPT solves take turns inside a process), then the summary of all parts.
 #   bash scripts/optimality.sh [COUNT [OUT [REFERENCE]]]   default: 200 scenarios into out/optimality
-# With REFERENCE (an earlier run's results.csv) the plans only are run, each against
-# the best cost recorded there: a change to the search checked in minutes, not hours.
+# With REFERENCE (an earlier run's OUT folder) the plans only are run, each against the
+# best cost recorded in its part*/results.csv: a search change checked without the
+# certificate's hour.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 count=${1:-200}
 out=${2:-out/optimality}
 reference=()
 if (($# >= 3)); then
-  [[ -f "$3" ]] || { echo "optimality: no reference results at $3" >&2; exit 1; }
-  reference=(--reference "$3")
+  shopt -s nullglob
+  recorded=("$3"/part*/results.csv)
+  ((${#recorded[@]} > 0)) || { echo "optimality: no part*/results.csv in $3" >&2; exit 1; }
+  reference=(--reference "${recorded[@]}")
 fi
 jobs=$(nproc)
 bash scripts/setup.sh
