@@ -3,12 +3,14 @@
 // and ILQG through either reaches the same optimal cost from the same start.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
 
 #include "ankle/analytic_dynamics.h"
+#include "ankle/best_optimum.h"
 #include "ankle/ilqg.h"
 #include "ankle/mujoco_dynamics.h"
 #include "model/string_margins.h"
@@ -141,6 +143,34 @@ TEST(MujocoBackend, ItsReferencePlantIsTheMjcfsPlantAtThePlanDt) {
   EXPECT_EQ(own->scheme, DiscreteScheme::kMujocoEuler);
   EXPECT_EQ(own->dt, 0.004);
   EXPECT_EQ(own->parameters.keps, test::distinct_parameters().keps);
+}
+
+// Under the hard law a MuJoCo-back-end plan is polished over mode schedules too (on its
+// reference plant), and what it returns is still MuJoCo's: the plan's states are the
+// MJCF's rollout of its controls and its cost is theirs. A short Case 2 pneumatic-only
+// problem (0.4 s) with two starts keeps it to seconds.
+TEST(MujocoBackend, PlansArePolishedOnTheReferencePlantAndStayMujocos) {
+  OptimalControlProblem problem = test::paper_problem(kCase2, ActuatorSet::kPneumaticOnly);
+  problem.horizon = 40;
+  MujocoDynamics mujoco(test::ankle_model(), test::kDt);
+  mujoco.set_slack(SlackLaw::kHard, 0.0);
+  EscapeOptions options;
+  options.random_starts = 0;
+  options.co_contraction_levels.clear();
+  options.cross_warm_starts = false;
+  const PlanResult r = plan_best(mujoco, problem, SlackLaw::kHard, 0.0, options);
+  const bool polished = std::any_of(r.starts.begin(), r.starts.end(), [](const StartReport& s) {
+    return s.label.rfind("mode polish of ", 0) == 0;
+  });
+  EXPECT_TRUE(polished) << "no polish was run on the MuJoCo back-end";
+  for (const StartReport& s : r.starts) EXPECT_LE(r.best.cost, s.cost) << s.label;
+  MujocoDynamics fresh(test::ankle_model(), test::kDt);
+  fresh.set_slack(SlackLaw::kHard, 0.0);
+  const std::vector<State> replay = rollout(fresh, problem.x0, r.best.plan.controls);
+  for (std::size_t k = 0; k < replay.size(); ++k) {
+    ASSERT_LT((replay[k] - r.best.plan.states[k]).cwiseAbs().maxCoeff(), 1e-12) << "state " << k;
+  }
+  EXPECT_NEAR(problem.cost.total(replay, r.best.plan.controls), r.best.cost, 1e-12 * r.best.cost);
 }
 
 TEST(MujocoBackend, ControlsOutsideTheBoxAreNotClamped) {
