@@ -39,6 +39,20 @@ void tooltip(const char* text) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
 }
 
+// One line that never runs past the panel: cut with "..." where it would, the whole
+// text as the tooltip (a wrapped line would move every control below it).
+void fitted_text(const std::string& text) {
+  const float room = ImGui::GetContentRegionAvail().x;
+  if (ImGui::CalcTextSize(text.c_str()).x <= room) {
+    ImGui::TextUnformatted(text.c_str());
+    return;
+  }
+  std::string cut = text;
+  while (!cut.empty() && ImGui::CalcTextSize((cut + "...").c_str()).x > room) cut.pop_back();
+  ImGui::TextUnformatted((cut + "...").c_str());
+  tooltip(text.c_str());
+}
+
 // A logarithmic slider for a weight; ImGui's logarithmic sliders include 0 in the range.
 bool weight_slider(const char* label, double* v, double max) {
   const double lo = 0.0;
@@ -201,7 +215,7 @@ void StudioPanel::plan_section(StudioSession& session, PanelState& state) {
     }
     ImGui::TextUnformatted(termination_text(best.termination).c_str());
     note(state, "termination");
-    ImGui::Text("%s", best_start_text(plan->result.best_start, plan->result.starts.size(), plan->result.total_ms).c_str());
+    fitted_text(best_start_text(plan->result.best_start, plan->result.starts.size(), plan->result.total_ms));
     note(state, "best start");
     ImGui::Text("Table III:  Um = %.1f   Ua = %.1f", totals.Um, totals.Ua);
   } else {
