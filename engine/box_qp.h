@@ -53,6 +53,13 @@ BoxQpResult<N> solve_box_qp(const BoxHessian<N>& H, const std::type_identity_t<B
 template <int N>
 BoxHessian<N> restrict_to_free(const BoxHessian<N>& H, const std::type_identity_t<BoxMask<N>>& free);
 
+// Solves restrict_to_free(H, free) X = R in place with the QP's factor (L L'), by
+// forward and back substitution over R's columns (a fixed-size Eigen vector or
+// matrix with N rows). Eigen's LLT::solve takes an out-of-line path per call: as the
+// backward pass's gain solve it was a quarter of an MPC re-plan (docs/benchmarks.md).
+template <int N, typename Rhs>
+void solve_with_factor(const Eigen::LLT<BoxHessian<N>>& factor, Rhs* rhs);
+
 }  // namespace has::engine
 
 #include "engine/box_qp_impl.h"

@@ -54,7 +54,9 @@ bool interior_newton_point(const BoxHessian<N>& H, const BoxVector<N>& g, const 
   if (result->factor.info() != Eigen::Success) return false;
   BoxVector<N> pinned = BoxVector<N>::Zero();
   for (int k = 0; k < N; ++k) if (!movable[k]) pinned[k] = lower[k];
-  const BoxVector<N> x = pinned + result->factor.solve(zero_fixed<N>(-(g + H * pinned), movable));
+  BoxVector<N> x = zero_fixed<N>(-(g + H * pinned), movable);
+  solve_with_factor<N>(result->factor, &x);
+  x += pinned;
   if ((x.array() < lower.array()).any() || (x.array() > upper.array()).any()) return false;
   result->x = x;
   result->free = movable;
@@ -63,6 +65,25 @@ bool interior_newton_point(const BoxHessian<N>& H, const BoxVector<N>& g, const 
 }
 
 }  // namespace box_qp_detail
+
+template <int N, typename Rhs>
+void solve_with_factor(const Eigen::LLT<BoxHessian<N>>& factor, Rhs* rhs) {
+  const BoxHessian<N>& L = factor.matrixLLT();  // L in the lower triangle
+  Rhs& X = *rhs;
+  const int n = static_cast<int>(L.rows());
+  for (int c = 0; c < X.cols(); ++c) {
+    for (int i = 0; i < n; ++i) {  // L y = r
+      double v = X(i, c);
+      for (int j = 0; j < i; ++j) v -= L(i, j) * X(j, c);
+      X(i, c) = v / L(i, i);
+    }
+    for (int i = n - 1; i >= 0; --i) {  // L' x = y
+      double v = X(i, c);
+      for (int j = i + 1; j < n; ++j) v -= L(j, i) * X(j, c);
+      X(i, c) = v / L(i, i);
+    }
+  }
+}
 
 template <int N>
 BoxHessian<N> restrict_to_free(const BoxHessian<N>& H, const std::type_identity_t<BoxMask<N>>& free) {
@@ -98,7 +119,8 @@ BoxQpResult<N> solve_box_qp(const BoxHessian<N>& H, const std::type_identity_t<B
       break;
     }
     // Newton step on the free controls, the fixed ones held where they are.
-    const BoxVector<N> direction = -result.factor.solve(free_grad);
+    BoxVector<N> direction = -free_grad;
+    solve_with_factor<N>(result.factor, &direction);
     const double slope = direction.dot(grad);
     if (slope >= 0.0) break;
     const double value = objective<N>(H, g, x);

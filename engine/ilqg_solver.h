@@ -171,13 +171,9 @@ bool IlqgSolver<NX, NU>::backward_pass(ExpectedDecrease* expected) {
     }
     // The clamped rows of the gains are zero: solving with the QP's factor of the
     // identity-padded free block gives exactly that from zeroed right-hand rows.
-    // Column by column: Eigen's matrix right-hand side takes its blocked path here.
-    FeedbackGain L;
-    for (int c = 0; c < NX; ++c) {
-      Control column = Qux_reg.col(c);
-      for (int j = 0; j < NU; ++j) if (!qp.free[j]) column[j] = 0.0;
-      L.col(c) = -qp.factor.solve(column);
-    }
+    FeedbackGain L = -Qux_reg;
+    for (int j = 0; j < NU; ++j) if (!qp.free[j]) L.row(j).setZero();
+    solve_with_factor<NU>(qp.factor, &L);
     const Control& l = qp.x;
     feedforward_[k] = l;
     gains_[k] = L;
