@@ -220,5 +220,37 @@ TEST(BoxQp, RestrictToFreeKeepsTheFreeBlockAndPadsWithIdentity) {
   EXPECT_EQ(R, expected);
 }
 
+// The backward pass's gains, K = -restrict_to_free(Q_uu)^-1 Q_ux with the fixed rows
+// zeroed, are solved with the QP's factor by hand-written substitution: it must agree
+// with an independent LDLT solve for a 3x5 right-hand side and for a vector, on
+// random free sets (a transposed or half-applied factor would differ at O(1)).
+TEST(BoxQp, SolveWithFactorMatchesAnIndependentSolveOfTheFreeBlock) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const RandomProblem p = random_problem(&rng);
+    ControlMask free{};
+    for (int k = 0; k < kControlDim; ++k) free[k] = ((trial >> k) & 1) == 0;
+    const ControlHessian R = restrict_to_free(p.H, free);
+    const Eigen::LLT<ControlHessian> factor(R);
+    ASSERT_EQ(factor.info(), Eigen::Success);
+    Eigen::Matrix<double, kControlDim, 5> rhs;
+    for (int i = 0; i < kControlDim; ++i)
+      for (int j = 0; j < 5; ++j) rhs(i, j) = free[i] ? 2.5 * normal(rng) : 0.0;
+    const Eigen::Matrix<double, kControlDim, 5> expected = R.ldlt().solve(rhs);
+    Eigen::Matrix<double, kControlDim, 5> X = rhs;
+    engine::solve_with_factor<kControlDim>(factor, &X);
+    // Relative to the solution's size, at the conditioning of H (>= 0.05 * I).
+    EXPECT_LT((X - expected).norm(), 1e-10 * (1.0 + expected.norm())) << "trial " << trial;
+    for (int i = 0; i < kControlDim; ++i) {
+      if (free[i]) continue;
+      EXPECT_EQ(X.row(i).norm(), 0.0) << "fixed row " << i << ", trial " << trial;
+    }
+    Control v = rhs.col(2);
+    engine::solve_with_factor<kControlDim>(factor, &v);
+    EXPECT_LT((v - expected.col(2)).norm(), 1e-10 * (1.0 + expected.col(2).norm()));
+  }
+}
+
 }  // namespace
 }  // namespace has
