@@ -172,11 +172,14 @@ class Outcome {
       smooth_candidates_.push_back({index, label + stage, solved.smooth_cost, std::move(solved.smooth_controls)});
     }
     if (have_best_ && !beats(r, index, result_.best, best_index_)) return;
+    // A tie taken for the listed order keeps the result independent of which thread
+    // finished first, but is no improvement to publish.
+    const bool improves = !have_best_ || usable(r) != usable(result_.best) || r.cost < result_.best.cost;
     have_best_ = true;
     best_index_ = index;
     result_.best = std::move(r);
     result_.best_start = label;
-    if (hooks_.on_improvement) {
+    if (improves && hooks_.on_improvement) {
       result_.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
       hooks_.on_improvement(result_);
     }

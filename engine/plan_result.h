@@ -32,8 +32,8 @@ template <int NX, int NU>
 struct PlanHooks {
   ThreadPool* pool = nullptr;  // null: ThreadPool::shared()
   // Called, one call at a time, from the solving threads each time a finished start
-  // beats the best so far (the first one included); `so_far` lists the starts finished
-  // until then.
+  // is cheaper than the best so far (the first one included; a tie is no improvement);
+  // `so_far` lists the starts finished until then.
   std::function<void(const PlanResult<NX, NU>& so_far)> on_improvement;
   // Called from the solving threads after each accepted iteration of any start.
   std::function<void(const std::string& start, int iteration, double cost)> on_progress;
