@@ -196,6 +196,12 @@ class Outcome {
     return chosen;
   }
 
+  // The best usable plan so far, or null (read between phases, when no start runs).
+  const IlqgResult* best_usable() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return have_best_ && usable(result_.best) ? &result_.best : nullptr;
+  }
+
   PlanResult take() {
     result_.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
     return std::move(result_);
@@ -221,23 +227,6 @@ class Outcome {
       chosen.push_back(std::move(c));
     }
     return chosen;
-  }
-};
-
-// The best finished start of one sibling set (phase one of a plan with cross starts).
-struct SiblingBest {
-  std::mutex mutex;
-  bool have = false;
-  IlqgResult best;
-  std::size_t index = 0;
-
-  void consider(std::size_t k, IlqgResult&& r) {
-    if (r.termination == IlqgTermination::kCancelled || !usable(r)) return;
-    std::lock_guard<std::mutex> lock(mutex);
-    if (have && !beats(r, k, best, index)) return;
-    have = true;
-    best = std::move(r);
-    index = k;
   }
 };
 
@@ -344,76 +333,153 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
   }
 }
 
+// One actuator set's part of a plan: its problem, its own starts and their outcome.
+struct SetSearch {
+  OptimalControlProblem problem;
+  std::vector<Start> starts;
+  std::unique_ptr<Outcome> outcome;
+};
+
+std::size_t index_of(const std::vector<SetSearch>& sets, ActuatorSet set) {
+  std::size_t i = 0;
+  while (sets[i].problem.actuators != set) ++i;
+  return i;
+}
+
+// Phase one: every basic start of every set, all at once on the pool.
+void run_basic_starts(const DynamicsModel& dynamics, SlackLaw law, double width, const EscapeOptions& options,
+                      const PlanHooks& hooks, ThreadPool& pool, Clock::time_point start,
+                      std::vector<SetSearch>& sets) {
+  TaskGroup group(pool);
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    for (std::size_t k = 0; k < sets[i].starts.size(); ++k) {
+      group.run([&, i, k] {
+        const Start& st = sets[i].starts[k];
+        const std::string shown = i == 0 ? st.label : std::string(to_string(sets[i].problem.actuators)) + " " + st.label;
+        sets[i].outcome->finish(k, st.label, solve_with_continuation(dynamics, sets[i].problem, law, width, options,
+                                                                      with_hooks(options, hooks, start, shown), st));
+      });
+    }
+  }
+  group.wait();
+}
+
+// Phase two: each set in `finishing` started from every other set's phase-one best,
+// projected onto its mask, listed after its own starts in other_sets' order.
+void run_cross_starts(const DynamicsModel& dynamics, SlackLaw law, double width, const EscapeOptions& options,
+                      const PlanHooks& hooks, ThreadPool& pool, Clock::time_point start,
+                      const std::vector<std::size_t>& finishing, std::vector<SetSearch>& sets) {
+  // Copied before any cross start finishes: a set's best moves on in this phase.
+  std::vector<std::optional<std::vector<Control>>> phase_one(sets.size());
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    if (const IlqgResult* best = sets[i].outcome->best_usable()) phase_one[i] = best->plan.controls;
+  }
+  TaskGroup group(pool);
+  for (std::size_t i : finishing) {
+    const std::vector<ActuatorSet> others = other_sets(sets[i].problem.actuators);
+    for (std::size_t s = 0; s < others.size(); ++s) {
+      const std::size_t o = index_of(sets, others[s]);
+      if (!phase_one[o]) continue;  // cancelled, or no usable plan
+      group.run([&, i, s, o] {
+        const ActuatorSet set = sets[i].problem.actuators;
+        Start warm{"from " + std::string(to_string(sets[o].problem.actuators)), {}, false, {}};
+        for (const Control& u : *phase_one[o]) warm.controls.push_back(apply_mask(set, u));
+        const std::string shown = i == 0 ? warm.label : std::string(to_string(set)) + " " + warm.label;
+        sets[i].outcome->finish(sets[i].starts.size() + s, warm.label,
+                                solve_with_continuation(dynamics, sets[i].problem, law, width, options,
+                                                        with_hooks(options, hooks, start, shown), warm));
+      });
+    }
+  }
+  group.wait();
+}
+
+// The set's result, its starts in their listed order whatever order they finished
+// in, and under the hard law its cheapest candidates polished.
+PlanResult finish_set(const DynamicsModel& dynamics, SlackLaw law, const EscapeOptions& options,
+                      const PlanHooks& hooks, ThreadPool& pool, Clock::time_point start,
+                      const std::vector<std::string>& listed, SetSearch& set) {
+  const std::vector<Candidate> candidates =
+      law == SlackLaw::kHard && options.mode_polish.enabled
+          ? set.outcome->cheapest(options.polished_starts, options.polished_smooth_stages)
+          : std::vector<Candidate>{};
+  PlanResult result = set.outcome->take();
+  std::vector<StartReport> ordered;
+  for (const std::string& label : listed) {
+    for (const StartReport& r : result.starts) if (r.label == label) ordered.push_back(r);
+  }
+  result.starts = std::move(ordered);
+  if (!candidates.empty()) {
+    polish_cheapest(dynamics, set.problem, candidates, options, hooks, pool, start, &result);
+    result.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  }
+  return result;
+}
+
+std::vector<std::string> listed_labels(const SetSearch& set, bool with_whole_plans) {
+  std::vector<std::string> labels;
+  for (const Start& s : set.starts) labels.push_back(s.label);
+  for (ActuatorSet other : other_sets(set.problem.actuators)) labels.push_back("from " + std::string(to_string(other)));
+  if (!with_whole_plans) return labels;
+  for (ActuatorSet other : other_sets(set.problem.actuators)) {
+    labels.push_back("from the " + std::string(to_string(other)) + " plan");
+  }
+  return labels;
+}
+
 }  // namespace
 
 // Phase one runs every basic start of the requested set and, for the cross warm
 // starts, of the two other sets, all at once on the pool. Phase two starts the
-// requested set from each other set's best plan, projected onto its mask.
+// requested set from each other set's phase-one best, projected onto its mask. A
+// hybrid request also finishes the two single sets exactly as their own plans would
+// (phase two and polish), and starts the hybrid from those whole plans: the hybrid's
+// plan then costs at most what either single set's plan costs (its ILQG descends from
+// that cost, and the polish keeps only what is cheaper).
 PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem& problem,
                      SlackLaw law, double width, const EscapeOptions& options,
                      const PlanHooks& hooks) {
   const Clock::time_point start = Clock::now();
   if (!options.enabled) return single_start(dynamics, problem, law, width, options, hooks, start);
   ThreadPool& pool = hooks.pool ? *hooks.pool : ThreadPool::shared();
-  Outcome outcome(hooks, start);
-  const std::vector<Start> own = basic_starts(problem, options);
-  const std::vector<ActuatorSet> others =
-      options.cross_warm_starts ? other_sets(problem.actuators) : std::vector<ActuatorSet>{};
-  std::vector<OptimalControlProblem> sibling_problems;
-  std::vector<std::vector<Start>> sibling_starts;
-  for (ActuatorSet other : others) {
-    sibling_problems.push_back(problem);
-    sibling_problems.back().actuators = other;
-    sibling_starts.push_back(basic_starts(sibling_problems.back(), options));
+  PlanHooks quiet;  // the other sets' outcomes publish nothing; their progress shows
+  quiet.on_progress = hooks.on_progress;
+  std::vector<ActuatorSet> order{problem.actuators};
+  if (options.cross_warm_starts) for (ActuatorSet other : other_sets(problem.actuators)) order.push_back(other);
+  std::vector<SetSearch> sets(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    sets[i].problem = problem;
+    sets[i].problem.actuators = order[i];
+    sets[i].starts = basic_starts(sets[i].problem, options);
+    sets[i].outcome = std::make_unique<Outcome>(i == 0 ? hooks : quiet, start);
   }
-  std::vector<SiblingBest> sibling_best(others.size());
-  {
-    TaskGroup phase_one(pool);
-    for (std::size_t k = 0; k < own.size(); ++k) {
-      phase_one.run([&, k] {
-        const IlqgOptions ilqg = with_hooks(options, hooks, start, own[k].label);
-        outcome.finish(k, own[k].label,
-                       solve_with_continuation(dynamics, problem, law, width, options, ilqg, own[k]));
+  const bool whole_plans = problem.actuators == ActuatorSet::kHybrid && order.size() == 3;
+  std::vector<std::size_t> finishing{0};
+  if (whole_plans) finishing = {0, 1, 2};
+  run_basic_starts(dynamics, law, width, options, hooks, pool, start, sets);
+  if (options.cross_warm_starts) run_cross_starts(dynamics, law, width, options, hooks, pool, start, finishing, sets);
+  std::vector<PlanResult> singles;
+  if (whole_plans) {
+    for (std::size_t i = 1; i < sets.size(); ++i) {
+      singles.push_back(finish_set(dynamics, law, options, quiet, pool, start, listed_labels(sets[i], false), sets[i]));
+    }
+    TaskGroup group(pool);
+    for (std::size_t s = 0; s < singles.size(); ++s) {
+      if (singles[s].cancelled || !usable(singles[s].best)) continue;
+      group.run([&, s] {
+        Start warm{"from the " + std::string(to_string(sets[s + 1].problem.actuators)) + " plan",
+                   singles[s].best.plan.controls, false, {}};
+        sets[0].outcome->finish(sets[0].starts.size() + 2 + s, warm.label,
+                                solve_with_continuation(dynamics, problem, law, width, options,
+                                                        with_hooks(options, hooks, start, warm.label), warm));
       });
     }
-    for (std::size_t s = 0; s < others.size(); ++s) {
-      for (std::size_t k = 0; k < sibling_starts[s].size(); ++k) {
-        phase_one.run([&, s, k] {
-          const Start& st = sibling_starts[s][k];
-          const IlqgOptions ilqg = with_hooks(options, hooks, start, std::string(to_string(others[s])) + " " + st.label);
-          sibling_best[s].consider(k, solve_with_continuation(dynamics, sibling_problems[s], law, width,
-                                                              options, ilqg, st).result);
-        });
-      }
-    }
-    phase_one.wait();
+    group.wait();
   }
-  TaskGroup phase_two(pool);
-  for (std::size_t s = 0; s < others.size(); ++s) {
-    if (!sibling_best[s].have) continue;  // cancelled
-    phase_two.run([&, s] {
-      Start warm{"from " + std::string(to_string(others[s])), {}, false, {}};
-      for (const Control& u : sibling_best[s].best.plan.controls) warm.controls.push_back(apply_mask(problem.actuators, u));
-      const IlqgOptions ilqg = with_hooks(options, hooks, start, warm.label);
-      outcome.finish(own.size() + s, warm.label,
-                     solve_with_continuation(dynamics, problem, law, width, options, ilqg, warm));
-    });
-  }
-  phase_two.wait();
-  const std::vector<Candidate> candidates =
-      law == SlackLaw::kHard && options.mode_polish.enabled ? outcome.cheapest(options.polished_starts, options.polished_smooth_stages)
-                                                            : std::vector<Candidate>{};
-  PlanResult result = outcome.take();
-  // Starts are reported in their listed order, whatever order they finished in.
-  std::vector<StartReport> ordered;
-  for (const Start& s : own) for (const StartReport& r : result.starts) if (r.label == s.label) ordered.push_back(r);
-  for (ActuatorSet other : others) {
-    for (const StartReport& r : result.starts) if (r.label == "from " + std::string(to_string(other))) ordered.push_back(r);
-  }
-  result.starts = std::move(ordered);
-  if (!candidates.empty()) {
-    polish_cheapest(dynamics, problem, candidates, options, hooks, pool, start, &result);
-    result.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  PlanResult result = finish_set(dynamics, law, options, hooks, pool, start, listed_labels(sets[0], whole_plans), sets[0]);
+  for (const PlanResult& single : singles) {
+    result.cancelled |= single.cancelled;
+    result.budget_exhausted |= single.budget_exhausted;
   }
   return result;
 }

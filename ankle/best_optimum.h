@@ -7,10 +7,12 @@
 //    towards the requested law (continuation), the flag's gradient reaching across
 //    the slack region while it is wide; the hard flag's force jumps by tens of newtons
 //    where a string comes taut, so the chain goes down to widths far below 0.01;
-//  - starts: zero controls, co-contraction of both valves (both strings taut), and the
-//    solutions of the other actuator sets projected onto this one's mask (warm starts
-//    that make the hybrid never worse than either single set). A warm start is
-//    already a plan under the requested law, so it skips the continuation.
+//  - starts: zero controls, co-contraction of both valves (both strings taut), random
+//    piecewise-constant controls, a straight line in state space, and the other
+//    actuator sets' best starts projected onto this one's mask. A hybrid plan also
+//    finishes both single sets' plans exactly as their own requests would and starts
+//    from them, so it is never worse than either single set. A warm start is already a
+//    plan under the requested law, so it skips the continuation.
 // Under the hard law the cheapest few of them, and the cheapest few of their
 // continuations' last smooth stages, are finally polished over mode schedules
 // (ankle/schedule_polish.h), each reported as the start "mode polish of <its start>"
@@ -42,7 +44,9 @@ struct EscapeOptions {
   // the strings slack.
   bool straight_line_start = true;
   int random_starts = 2;  // deterministic pseudo-random piecewise-constant control starts
-  bool cross_warm_starts = true;                   // start from the other actuator sets' plans
+  // Start from the other actuator sets' plans (the hybrid also from their whole,
+  // polished plans: twice the search, for the guarantee that it is never worse).
+  bool cross_warm_starts = true;
   // The smooth stages only have to find the basin: a loose tolerance and a cap.
   double stage_cost_tolerance = 1e-5;
   int stage_max_iterations = 60;

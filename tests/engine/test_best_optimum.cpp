@@ -66,15 +66,22 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
   });
   EXPECT_TRUE(labelled) << best.best_start;
   // The zero start, the co-contraction start (valves enabled), two random starts, the
-  // straight line and the two siblings, in that order; under the hard law then the
-  // mode polishes of the cheapest distinct ones and of their last smooth stages
-  // (ankle/schedule_polish.h, one to EscapeOptions' polished_starts +
-  // polished_smooth_stages of them), never under the smooth.
+  // straight line and the two siblings, in that order, and for the hybrid the two
+  // single sets' whole plans; under the hard law then the mode polishes of the
+  // cheapest distinct ones and of their last smooth stages (ankle/schedule_polish.h,
+  // one to EscapeOptions' polished_starts + polished_smooth_stages of them), never
+  // under the smooth.
   const bool hard = law == SlackLaw::kHard;
-  const std::size_t listed = control_enabled(set, kValve1) ? 7u : 6u;
+  const bool hybrid = set == ActuatorSet::kHybrid;
+  const std::size_t listed = (control_enabled(set, kValve1) ? 7u : 6u) + (hybrid ? 2u : 0u);
   EXPECT_EQ(best.starts.front().label, "zero");
   ASSERT_GE(best.starts.size(), listed);
-  EXPECT_EQ(best.starts[listed - 1].label.rfind("from ", 0), 0u) << best.starts[listed - 1].label;
+  const std::size_t siblings = listed - (hybrid ? 3u : 1u);
+  EXPECT_EQ(best.starts[siblings].label.rfind("from ", 0), 0u) << best.starts[siblings].label;
+  if (hybrid) {
+    EXPECT_EQ(best.starts[listed - 2].label, "from the motor plan");
+    EXPECT_EQ(best.starts[listed - 1].label, "from the pneumatic plan");
+  }
   const std::size_t polishes = best.starts.size() - listed;
   if (hard) {
     EXPECT_GE(polishes, 1u);
@@ -136,6 +143,23 @@ TEST_P(HybridDominates, HybridIsNeverWorseThanEitherSingleSet) {
                 Wu[0], Wu[1], Wu[2], hybrid, std::string(to_string(single)).c_str(), other,
                 (hybrid - other) / other);
     EXPECT_LE(hybrid, other * (1.0 + 1e-9)) << test::case_name(x0) << " vs " << to_string(single);
+  }
+}
+
+TEST_P(HybridDominates, TheHybridStartsFromEachSingleSetsWholePlan) {
+  // The guarantee by construction: the hybrid's start from a single set's whole plan
+  // (polish included) descends from that plan's cost. Started from the single set's
+  // best start instead, the hybrid was 3.9 % above the pneumatic plan on
+  // random-2011-023 of the optimality suite.
+  const auto& [x0, Wu] = GetParam();
+  const PlanResult& hybrid = planned(x0, ActuatorSet::kHybrid, SlackLaw::kHard, true, Wu);
+  for (ActuatorSet single : {ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
+    const double plan = planned(x0, single, SlackLaw::kHard, true, Wu).best.cost;
+    const std::string label = "from the " + std::string(to_string(single)) + " plan";
+    const auto start = std::find_if(hybrid.starts.begin(), hybrid.starts.end(),
+                                    [&](const StartReport& s) { return s.label == label; });
+    ASSERT_NE(start, hybrid.starts.end()) << label;
+    EXPECT_LE(start->cost, plan * (1.0 + 1e-12)) << test::case_name(x0) << " " << label;
   }
 }
 
