@@ -30,9 +30,11 @@ sanitized() {
   # "<unknown module>" and cannot be suppressed by name (docs/testing.md). It runs in
   # the Release suite; the headless studio runs here. The optimality tests (label
   # optimality: minutes of IPOPT, no code of ours that the other tests do not run)
+  # and the paper's findings and the hybrid's dominance (whole default plans of the
+  # three sets, 2 to 6 min each under ASan, on the path the PlanBest tests run here)
   # run in the Release suite only.
   ctest --test-dir build-asan --output-on-failure -j2 -LE optimality \
-    -E 'StudioExecutable.AScriptedSessionInAWindowUnderXvfbShowsPanelAndScene|StudioUi.KeysTypedWithXdotoolAtThreeFramesASecondAreAllApplied'
+    -E 'StudioExecutable.AScriptedSessionInAWindowUnderXvfbShowsPanelAndScene|StudioUi.KeysTypedWithXdotoolAtThreeFramesASecondAreAllApplied|^PaperFindings\.|HybridDominates\.'
 }
 step setup bash scripts/setup.sh
 step "suite (Release, with the TSan planner tests)" release

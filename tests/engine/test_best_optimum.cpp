@@ -133,33 +133,25 @@ TEST(PlanBest, EscapesTheStalledPneumaticOnlySolveInCase1) {
 class HybridDominates : public ::testing::TestWithParam<std::tuple<State, Control>> {};
 
 TEST_P(HybridDominates, HybridIsNeverWorseThanEitherSingleSet) {
-  // The hybrid starts from both single sets' plans, so its best cost is at most
-  // theirs, up to the tiny differences of solves that stop at a relative tolerance.
+  // The guarantee by construction: the hybrid's start from a single set's whole plan
+  // (polish included) descends from that plan's cost. Started from the single set's
+  // best start instead, the hybrid was 3.9 % above the pneumatic plan on
+  // random-2011-023 of the optimality suite; the start's cost is checked to 1e-12,
+  // the best to 1e-9 (solves that stop at a relative tolerance).
   const auto& [x0, Wu] = GetParam();
-  const double hybrid = planned(x0, ActuatorSet::kHybrid, SlackLaw::kHard, true, Wu).best.cost;
+  const PlanResult& plan = planned(x0, ActuatorSet::kHybrid, SlackLaw::kHard, true, Wu);
+  const double hybrid = plan.best.cost;
   for (ActuatorSet single : {ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
     const double other = planned(x0, single, SlackLaw::kHard, true, Wu).best.cost;
+    const std::string label = "from the " + std::string(to_string(single)) + " plan";
+    const auto start = std::find_if(plan.starts.begin(), plan.starts.end(),
+                                    [&](const StartReport& s) { return s.label == label; });
+    ASSERT_NE(start, plan.starts.end()) << label;
+    EXPECT_LE(start->cost, other * (1.0 + 1e-12)) << test::case_name(x0) << " " << label;
     std::printf("%s Wu (%g, %g, %g): hybrid %.12e  %-9s %.12e  rel %.2e\n", test::case_name(x0).c_str(),
                 Wu[0], Wu[1], Wu[2], hybrid, std::string(to_string(single)).c_str(), other,
                 (hybrid - other) / other);
     EXPECT_LE(hybrid, other * (1.0 + 1e-9)) << test::case_name(x0) << " vs " << to_string(single);
-  }
-}
-
-TEST_P(HybridDominates, TheHybridStartsFromEachSingleSetsWholePlan) {
-  // The guarantee by construction: the hybrid's start from a single set's whole plan
-  // (polish included) descends from that plan's cost. Started from the single set's
-  // best start instead, the hybrid was 3.9 % above the pneumatic plan on
-  // random-2011-023 of the optimality suite.
-  const auto& [x0, Wu] = GetParam();
-  const PlanResult& hybrid = planned(x0, ActuatorSet::kHybrid, SlackLaw::kHard, true, Wu);
-  for (ActuatorSet single : {ActuatorSet::kMotorOnly, ActuatorSet::kPneumaticOnly}) {
-    const double plan = planned(x0, single, SlackLaw::kHard, true, Wu).best.cost;
-    const std::string label = "from the " + std::string(to_string(single)) + " plan";
-    const auto start = std::find_if(hybrid.starts.begin(), hybrid.starts.end(),
-                                    [&](const StartReport& s) { return s.label == label; });
-    ASSERT_NE(start, hybrid.starts.end()) << label;
-    EXPECT_LE(start->cost, plan * (1.0 + 1e-12)) << test::case_name(x0) << " " << label;
   }
 }
 
