@@ -29,12 +29,13 @@ sanitized() {
   # leaks 112 bytes and is unloaded before LeakSanitizer reports, so its frames are
   # "<unknown module>" and cannot be suppressed by name (docs/testing.md). It runs in
   # the Release suite; the headless studio runs here. The optimality tests (label
-  # optimality: minutes of IPOPT, no code of ours that the other tests do not run)
-  # and the paper's findings and the hybrid's dominance (whole default plans of the
+  # optimality: minutes of IPOPT, no code of ours that the other tests do not run),
+  # the paper's findings and the hybrid's dominance (whole default plans of the
   # three sets, 2 to 6 min each under ASan, on the path the PlanBest tests run here)
-  # run in the Release suite only.
+  # and the whole reproduction (21 min under ASan, its plans the same path) run in the
+  # Release suite only.
   ctest --test-dir build-asan --output-on-failure -j2 -LE optimality \
-    -E 'StudioExecutable.AScriptedSessionInAWindowUnderXvfbShowsPanelAndScene|StudioUi.KeysTypedWithXdotoolAtThreeFramesASecondAreAllApplied|^PaperFindings\.|HybridDominates\.'
+    -E 'StudioExecutable.AScriptedSessionInAWindowUnderXvfbShowsPanelAndScene|StudioUi.KeysTypedWithXdotoolAtThreeFramesASecondAreAllApplied|^PaperFindings\.|HybridDominates\.|^StudioReproduce\.WritesTheSixRunsTableThreeFiguresAndWeightOrders$'
 }
 step setup bash scripts/setup.sh
 step "suite (Release, with the TSan planner tests)" release
