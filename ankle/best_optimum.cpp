@@ -333,6 +333,10 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
   }
 }
 
+// The labels of the starts from another set's phase-one best and from its whole plan.
+std::string cross_label(ActuatorSet other) { return "from " + std::string(to_string(other)); }
+std::string whole_plan_label(ActuatorSet other) { return "from the " + std::string(to_string(other)) + " plan"; }
+
 // One actuator set's part of a plan: its problem, its own starts and their outcome.
 struct SetSearch {
   OptimalControlProblem problem;
@@ -382,7 +386,7 @@ void run_cross_starts(const DynamicsModel& dynamics, SlackLaw law, double width,
       if (!phase_one[o]) continue;  // cancelled, or no usable plan
       group.run([&, i, s, o] {
         const ActuatorSet set = sets[i].problem.actuators;
-        Start warm{"from " + std::string(to_string(sets[o].problem.actuators)), {}, false, {}};
+        Start warm{cross_label(sets[o].problem.actuators), {}, false, {}};
         for (const Control& u : *phase_one[o]) warm.controls.push_back(apply_mask(set, u));
         const std::string shown = i == 0 ? warm.label : std::string(to_string(set)) + " " + warm.label;
         sets[i].outcome->finish(sets[i].starts.size() + s, warm.label,
@@ -419,11 +423,9 @@ PlanResult finish_set(const DynamicsModel& dynamics, SlackLaw law, const EscapeO
 std::vector<std::string> listed_labels(const SetSearch& set, bool with_whole_plans) {
   std::vector<std::string> labels;
   for (const Start& s : set.starts) labels.push_back(s.label);
-  for (ActuatorSet other : other_sets(set.problem.actuators)) labels.push_back("from " + std::string(to_string(other)));
+  for (ActuatorSet other : other_sets(set.problem.actuators)) labels.push_back(cross_label(other));
   if (!with_whole_plans) return labels;
-  for (ActuatorSet other : other_sets(set.problem.actuators)) {
-    labels.push_back("from the " + std::string(to_string(other)) + " plan");
-  }
+  for (ActuatorSet other : other_sets(set.problem.actuators)) labels.push_back(whole_plan_label(other));
   return labels;
 }
 
@@ -467,9 +469,9 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
     for (std::size_t s = 0; s < singles.size(); ++s) {
       if (singles[s].cancelled || !usable(singles[s].best)) continue;
       group.run([&, s] {
-        Start warm{"from the " + std::string(to_string(sets[s + 1].problem.actuators)) + " plan",
-                   singles[s].best.plan.controls, false, {}};
-        sets[0].outcome->finish(sets[0].starts.size() + 2 + s, warm.label,
+        Start warm{whole_plan_label(sets[s + 1].problem.actuators), singles[s].best.plan.controls, false, {}};
+        // Listed after the own starts and the cross starts (one per single set).
+        sets[0].outcome->finish(sets[0].starts.size() + singles.size() + s, warm.label,
                                 solve_with_continuation(dynamics, problem, law, width, options,
                                                         with_hooks(options, hooks, start, warm.label), warm));
       });
