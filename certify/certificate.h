@@ -29,9 +29,10 @@ struct CertifyOptions {
   // A smooth stage converges in 20 to 60 iterations on the paper's runs; a hard-flag
   // stage that has not converged by 100 is cycling on the flag's jumps (more
   // iterations did not lower the re-rolled cost, docs/certificate.md).
-  // The caps are CPU seconds of the solving thread (ipopt_solve.h).
-  SolveSettings stage = {1e-8, 1e-8, 100, 1.0};          // the continuation stages
-  SolveSettings final_stage = {1e-10, 1e-10, 100, 1.5};  // under the requested law
+  // Iteration caps only, no CPU-time caps: the certificate is the same on every
+  // machine (ipopt_solve.h).
+  SolveSettings stage = {1e-8, 1e-8, 100, SolveSettings::kNoCpuCap};          // the continuation stages
+  SolveSettings final_stage = {1e-10, 1e-10, 100, SolveSettings::kNoCpuCap};  // under the requested law
   StartOptions starts;
   // For the hybrid: certify the motor-only and pneumatic-only problems first and
   // start from their optima too ("from motor", "from pneumatic").

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,14 @@ struct SolveSettings {
   double tol = 1e-10;         // IPOPT tol (scaled NLP error)
   double constr_viol_tol = 1e-10;
   int max_iterations = 400;
-  // CPU time of the solving thread, checked every iteration: unlike a wall-time cap
-  // it does not cut a solve short because other processes share the cores.
-  double max_cpu_seconds = 2.0;
+  // CPU time of the solving thread, checked every iteration (kNoCpuCap: none). Any
+  // finite cap makes the answer depend on the machine: a slower core, or a busy
+  // hyperthread sibling, stops the same solve at an earlier iterate. The certificate's
+  // stages are bounded by max_iterations alone, so that the same problem gives the
+  // same certificate everywhere.
+  double max_cpu_seconds = kNoCpuCap;
+
+  static constexpr double kNoCpuCap = std::numeric_limits<double>::infinity();
 };
 
 // A mode of the hard string law along the horizon: which strings are taut at each

@@ -188,6 +188,29 @@ TEST(Certificate, ConcurrentCallsGiveTheSequentialResult) {
   EXPECT_EQ(other_threaded.controls, other_alone.controls);
 }
 
+TEST(Certificate, StopsItsSolvesByIterationsAloneSoThatEveryMachineGetsTheSameAnswer) {
+  // With CPU-time caps, random-2011-095's certificate was 0.0067 on one machine and
+  // 0.0026 and 0.0062 on another (docs/certificate.md): a slower core, or a busy
+  // hyperthread sibling, cut the same solves at other iterates.
+  const CertifyOptions defaults;
+  EXPECT_EQ(defaults.stage.max_cpu_seconds, SolveSettings::kNoCpuCap);
+  EXPECT_EQ(defaults.final_stage.max_cpu_seconds, SolveSettings::kNoCpuCap);
+  EXPECT_EQ(defaults.polish.solve.max_cpu_seconds, SolveSettings::kNoCpuCap);
+  // A cap asked for still stops the solve, and says so.
+  TranscriptionProblem problem = paper_transcription(1, ActuatorSet::kPneumaticOnly);
+  problem.horizon = 40;
+  const std::vector<Control> zero(problem.horizon, Control::Zero());
+  const TranscriptionGuess guess{roll_out(problem, problem.plant, zero), zero};
+  SolveSettings capped = defaults.stage;
+  capped.max_cpu_seconds = 0.0;
+  const StageSolution stopped = solve_transcription(problem, problem.plant, guess, capped);
+  EXPECT_EQ(stopped.status, "cpu_time");
+  EXPECT_LE(stopped.iterations, 1);
+  const StageSolution free_to_run = solve_transcription(problem, problem.plant, guess, defaults.stage);
+  EXPECT_NE(free_to_run.status, "cpu_time");
+  EXPECT_GT(free_to_run.iterations, 1);
+}
+
 TEST(Certificate, RefusesABadProblemOrAPlanOfTheWrongLength) {
   TranscriptionProblem problem = paper_transcription(1, ActuatorSet::kMotorOnly);
   problem.horizon = 0;
