@@ -3,9 +3,10 @@
 # certificate on the seeded random suite (bench/optimality_suite.cpp), one part per
 # core (IPOPT solves take turns inside a process), then the summary of all parts.
 #   bash scripts/optimality.sh [COUNT [OUT [REFERENCE]]]   default: 200 scenarios into out/optimality
-# With REFERENCE (an earlier run's OUT folder) the plans only are run, each against the
-# best cost recorded in its part*/results.csv: a search change checked without the
-# certificate's hour.
+# With REFERENCE (an earlier run's OUT folder, or one results.csv such as
+# docs/bench/optimality/results.csv, the last full run's) the plans only are run, each
+# against the best cost recorded there: a search change checked without the
+# certificate's hours.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 count=${1:-200}
@@ -13,7 +14,7 @@ out=${2:-out/optimality}
 reference=()
 if (($# >= 3)); then
   shopt -s nullglob
-  recorded=("$3"/part*/results.csv)
+  if [[ -f "$3" ]]; then recorded=("$3"); else recorded=("$3"/part*/results.csv); fi
   ((${#recorded[@]} > 0)) || { echo "optimality: no part*/results.csv in $3" >&2; exit 1; }
   reference=(--reference "${recorded[@]}")
 fi
@@ -21,19 +22,24 @@ jobs=$(nproc)
 bash scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHAS_BUILD_BENCHMARKS=ON >/dev/null
 cmake --build build -j2 --target optimality_suite
-echo "optimality: $count scenarios in $jobs parts into $out (load: $(cut -d' ' -f1-3 /proc/loadavg))"
+# Parts of 10 scenarios, $jobs at a time: a part ends when its scenarios do, so one
+# slow scenario holds up one part, not half of the suite.
+per=10
+parts_n=$(( (count + per - 1) / per ))
+echo "optimality: $count scenarios in $parts_n parts, $jobs at a time, into $out (load: $(cut -d' ' -f1-3 /proc/loadavg))"
 mkdir -p "$out"
-per=$(( (count + jobs - 1) / jobs ))
-pids=()
 parts=()
-for ((j = 0; j < jobs; ++j)); do
-  first=$((j * per))
-  n=$(( count - first < per ? count - first : per ))
-  ((n > 0)) || continue
-  build/bench/optimality_suite --out "$out/part$j" --first "$first" --count "$n" "${reference[@]}" > "$out/part$j.log" 2>&1 &
-  pids+=($!)
-  parts+=("$out/part$j/results.csv")
-done
-for pid in "${pids[@]}"; do wait "$pid"; done
+for ((j = 0; j < parts_n; ++j)); do parts+=("$out/part$j/results.csv"); done
+run_part() {  # PART [--reference FILE...]
+  local j=$1 first=$(($1 * per))
+  local n=$(( count - first < per ? count - first : per ))
+  build/bench/optimality_suite --out "$out/part$j" --first "$first" --count "$n" "${@:2}" > "$out/part$j.log" 2>&1 ||
+    { echo "optimality: part $j failed, see $out/part$j.log" >&2; return 1; }
+}
+export -f run_part
+export count per out
+failed=0
+seq 0 $((parts_n - 1)) | xargs -P "$jobs" -I{} bash -c 'run_part "$@"' _ {} "${reference[@]}" || failed=1
+((failed == 0)) || { echo "optimality: a part failed; no table written" >&2; exit 1; }
 build/bench/optimality_suite --out "$out" --summarise "${parts[@]}"
 echo "optimality: load at the end $(cut -d' ' -f1-3 /proc/loadavg); table in $out/optimality.md"
