@@ -31,8 +31,8 @@ struct CertifyOptions {
   // iterations did not lower the re-rolled cost, docs/certificate.md).
   // Iteration caps only, no CPU-time caps: the certificate is the same on every
   // machine (ipopt_solve.h).
-  SolveSettings stage = {1e-8, 1e-8, 100, SolveSettings::kNoCpuCap};          // the continuation stages
-  SolveSettings final_stage = {1e-10, 1e-10, 100, SolveSettings::kNoCpuCap};  // under the requested law
+  SolveSettings stage = {1e-8, 1e-8, 100};          // the continuation stages
+  SolveSettings final_stage = {1e-10, 1e-10, 100};  // under the requested law
   StartOptions starts;
   // For the hybrid: certify the motor-only and pneumatic-only problems first and
   // start from their optima too ("from motor", "from pneumatic").

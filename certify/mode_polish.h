@@ -26,7 +26,7 @@ namespace has {
 
 struct ModePolishOptions {
   // Each fixed-mode problem is smooth: converged to the final stage's tolerance.
-  SolveSettings solve = {1e-10, 1e-10, 200, SolveSettings::kNoCpuCap};
+  SolveSettings solve = {1e-10, 1e-10, 200};  // no CPU cap (ipopt_solve.h)
   int max_solves = 24;  // IPOPT solves per polish, the first one included
   // A schedule row is active when its margin lies within this of its bound (string
   // length units; the margins are O(0.1) on the paper's plant).
