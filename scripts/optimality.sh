@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates docs/optimality.md's table: the default plan against the IPOPT
-# certificate on the seeded random suite (bench/optimality_suite.cpp), one part per
-# core (IPOPT solves take turns inside a process), then the summary of all parts.
+# certificate on the seeded random suite (bench/optimality_suite.cpp), in parts of ten
+# scenarios, one process per core (IPOPT solves take turns inside a process), then the
+# summary of all parts.
 #   bash scripts/optimality.sh [COUNT [OUT [REFERENCE]]]   default: 200 scenarios into out/optimality
 # With REFERENCE (an earlier run's OUT folder, or one results.csv such as
 # docs/bench/optimality/results.csv, the last full run's) the plans only are run, each
@@ -22,7 +23,7 @@ jobs=$(nproc)
 bash scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHAS_BUILD_BENCHMARKS=ON >/dev/null
 cmake --build build -j2 --target optimality_suite
-# Parts of 10 scenarios, $jobs at a time: a part ends when its scenarios do, so one
+# Parts of ten scenarios, $jobs at a time: a part ends when its scenarios do, so one
 # slow scenario holds up one part, not half of the suite.
 per=10
 parts_n=$(( (count + per - 1) / per ))
@@ -38,8 +39,7 @@ run_part() {  # PART [--reference FILE...]
 }
 export -f run_part
 export count per out
-failed=0
-seq 0 $((parts_n - 1)) | xargs -P "$jobs" -I{} bash -c 'run_part "$@"' _ {} "${reference[@]}" || failed=1
-((failed == 0)) || { echo "optimality: a part failed; no table written" >&2; exit 1; }
+seq 0 $((parts_n - 1)) | xargs -P "$jobs" -I{} bash -c 'run_part "$@"' _ {} "${reference[@]}" ||
+  { echo "optimality: a part failed; no table written" >&2; exit 1; }
 build/bench/optimality_suite --out "$out" --summarise "${parts[@]}"
 echo "optimality: load at the end $(cut -d' ' -f1-3 /proc/loadavg); table in $out/optimality.md"
