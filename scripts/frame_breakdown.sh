@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Where the studio's idle frame spends its time (docs/user-guide.md, "Where the idle
+# frame's time goes"). Builds the studio once more, in a worktree of HEAD with
+# docs/bench/frame_breakdown/frame_parts.patch applied: environment switches that
+# leave one part of the frame out (never in the shipped studio: a getenv per frame).
+# Then runs the headless idle phase with each switch, twice, and prints fps and the
+# p50 / p99 frame times.
+#   bash scripts/frame_breakdown.sh [OUT]   default: out/frame_breakdown
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+out=$(realpath -m "${1:-out/frame_breakdown}")
+mkdir -p "$out"
+src=$out/src
+rev=$(git rev-parse HEAD)
+[[ -d $src ]] || git worktree add --detach "$src" "$rev" >/dev/null
+git -C "$src" reset -q --hard "$rev"  # its build/ (ignored) is kept for the next run
+git -C "$src" apply "$root/docs/bench/frame_breakdown/frame_parts.patch"
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake -S "$src" -B "$src/build" -DCMAKE_BUILD_TYPE=Release -DHAS_BUILD_TESTS=OFF -DHAS_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
+cmake --build "$src/build" -j2 --target hybrid-studio-gui >/dev/null
+studio=$src/build/app/hybrid-studio-gui
+echo "frame_breakdown: load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "| headless idle frame | fps | p50 / p99 ms |"
+echo "|---|---|---|"
+for variant in shipped NO_VIEW NO_IMGUI "NO_VIEW NO_IMGUI" NO_SKYBOX NO_TRACE NO_GHOSTS NO_OVERLAY COARSE_GEOMS NO_LIGHTS OPAQUE; do
+  switches=()
+  [[ $variant == shipped ]] || for s in $variant; do switches+=("HAS_FRAME_$s=1"); done
+  for run in 1 2; do
+    dir=$out/${variant// /+}-$run
+    mkdir -p "$dir"
+    (cd "$dir" && env "${switches[@]}" "$studio" studio --headless --script "$root/docs/bench/frame_breakdown/idle.txt" >log 2>&1)
+    python3 - "$dir/fps_idle.json" "$variant" <<'PY'
+import json, sys
+f = json.load(open(sys.argv[1]))["frames"]
+print(f"| {sys.argv[2]} | {f['fps']:.1f} | {f['p50_ms']:.1f} / {f['p99_ms']:.1f} |")
+PY
+  done
+done
+echo "frame_breakdown: load $(cut -d' ' -f1-3 /proc/loadavg)"
