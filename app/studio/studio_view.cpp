@@ -9,6 +9,7 @@
 #include "ankle/trajectory.h"
 #include "model/reference_dynamics.h"
 #include "app/studio/ui_text.h"
+#include "render/backdrop.h"
 #include "render/render_error.h"
 
 namespace has::studio {
@@ -75,6 +76,10 @@ void StudioView::rebuild(const StudioSession& session) {
   idle_.reset(mj_makeData(model_.get()));
   kinematics_.reset(mj_makeData(model_.get()));
   scene_ = std::make_unique<AnkleScene>(model_.get(), kMaxGeoms);
+  // The skybox costs software rendering more than the rest of the scene; a backdrop of
+  // its mean colour looks nearly the same (render/backdrop.h).
+  sky_rgb_ = skybox_mean_rgb(model_.get());
+  if (sky_rgb_) scene_->scene()->flags[mjRND_SKYBOX] = 0;
   // The view takes about two thirds of the frame's height: the overlay's text at 100 %
   // up to full HD, larger beyond.
   mjr_makeContext(model_.get(), &con_, height_ > 1100 ? mjFONTSCALE_150 : mjFONTSCALE_100);
@@ -224,6 +229,9 @@ void StudioView::render(StudioSession& session, const mjrRect& viewport, const V
   }
   scene_->update(d, ghosts, session.settings().x_des[kTheta]);
   mjv_updateCamera(model_.get(), d, &camera_, scene_->scene());
+  if (sky_rgb_)
+    add_backdrop(scene_->scene(), static_cast<double>(viewport.width) / viewport.height,
+                 backdrop_rgba(scene_->scene(), *sky_rgb_));
 
   if (options.trace && sim.started()) {
     std::vector<double> planned, executed;

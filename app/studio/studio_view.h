@@ -11,6 +11,7 @@
 // change. It needs the GL context current in every call.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -104,6 +105,9 @@ class StudioView {
   mjvOption option_;
   mjvPerturb perturb_;
   int joint_ = -1, foot_ = -1;
+  // The skybox's mean colour, shown by a backdrop instead (render/backdrop.h); nullopt:
+  // the model has no skybox.
+  std::optional<std::array<float, 3>> sky_rgb_;
 };
 
 }  // namespace has::studio

@@ -5,6 +5,7 @@ has_add_test(test_render
   test_ankle_scene.cpp
   test_frame_renderer.cpp
   test_overlay.cpp
+  test_backdrop.cpp
   test_image_io.cpp
   test_video_writer.cpp)
 target_link_libraries(test_render PRIVATE has_render)

@@ -50,8 +50,8 @@ bool imgui_window_background(const unsigned char* p) {
 }
 // ImGui's text: near white.
 bool imgui_text(const unsigned char* p) { return p[0] > 200 && p[1] > 200 && p[2] > 200; }
-// The MJCF's skybox, a gradient from (0.93, 0.94, 0.96) to (0.80, 0.83, 0.88): light,
-// slightly blue grey.
+// The view's backdrop, the mean of the MJCF's skybox gradient from (0.93, 0.94, 0.96)
+// to (0.80, 0.83, 0.88) (render/backdrop.h): light, slightly blue grey.
 bool sky(const unsigned char* p) {
   return p[0] >= 190 && p[0] <= 245 && p[2] >= p[0] && p[2] - p[0] <= 25 && p[1] >= p[0];
 }
@@ -69,7 +69,7 @@ void expect_panel_and_scene(const std::string& png) {
   EXPECT_GT(fraction(img, panel, imgui_window_background), 0.4) << "no ImGui panel in " << png;
   EXPECT_GT(fraction(img, panel, imgui_text), 0.005) << "no text in the panel of " << png;
   EXPECT_LT(fraction(img, panel, sky), 0.01) << "the scene covers the panel in " << png;
-  EXPECT_GT(fraction(img, view, sky), 0.2) << "no skybox in the view of " << png;
+  EXPECT_GT(fraction(img, view, sky), 0.2) << "no sky backdrop in the view of " << png;
   EXPECT_GT(fraction(img, view, link_blue), 0.002) << "no blue link in the view of " << png;
   EXPECT_LT(fraction(img, view, imgui_window_background), 0.05) << "the view is not drawn in " << png;
 }
