@@ -16,6 +16,7 @@ add_library(has_studio_core STATIC
   session_status.cpp
   spectra_cache.cpp
   studio_layout.cpp
+  trace_path.cpp
   ui_text.cpp)
 target_include_directories(has_studio_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(has_studio_core PUBLIC has_app has_engine has_sim has_scenario nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@
 
 #include "ankle/trajectory.h"
 #include "model/reference_dynamics.h"
+#include "app/studio/trace_path.h"
 #include "app/studio/ui_text.h"
 #include "render/backdrop.h"
 #include "render/render_error.h"
@@ -21,7 +22,10 @@ using Vec3 = Eigen::Vector3d;
 constexpr Rgba kPlannedTrace = {0.20f, 0.45f, 0.95f, 0.9f};
 constexpr Rgba kExecutedTrace = {0.90f, 0.35f, 0.05f, 1.0f};
 constexpr int kMaxTraceSegments = 240;
-constexpr double kMinTraceSegment = 0.002;  // m: a resting foot adds no segments
+// The foot tip is about 0.77 m from the joint: a 0.1 rad chord strays 1 mm from its arc
+// (a third of a pixel at the default zoom), and 0.003 rad (2 mm) of wiggle is no turn.
+constexpr double kTraceChordRad = 0.1;
+constexpr double kTraceTurnRad = 0.003;
 constexpr int kGhostEverySteps = 10;  // a ghost per tenth of a second at dt = 0.01
 constexpr int kMaxGeoms = 4000;
 
@@ -135,23 +139,22 @@ Vec3 StudioView::tip_at(double theta, double front) {
 
 void StudioView::add_trace(const std::vector<double>& thetas, const Rgba& colour, double width, double front) {
   mjvScene* scn = scene_->scene();
-  const std::vector<double> points = thinned(thetas, kMaxTraceSegments);
-  Vec3 previous = Vec3::Zero();
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec3 p = tip_at(points[i], front);
-    if (i > 0 && (p - previous).norm() < kMinTraceSegment) continue;  // keep `previous`
-    if (i > 0 && scn->ngeom < scn->maxgeom) {
-      // Lines, not capsules: a capsule is hundreds of triangles, and a few hundred of
-      // them more than halved the frame rate under software rendering (measured).
-      mjvGeom* g = scn->geoms + scn->ngeom++;
-      mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, colour.data());
-      mjv_makeConnector(g, mjGEOM_LINE, width, previous[0], previous[1], previous[2], p[0], p[1], p[2]);
-      g->objtype = mjOBJ_UNKNOWN;
-      g->objid = -1;
-      g->category = mjCAT_DECOR;
-      g->segid = scn->ngeom - 1;
-      g->emission = 0.3f;
-    }
+  const std::vector<double> angles =
+      thinned(arc_trace_angles(thetas, kTraceChordRad, kTraceTurnRad), kMaxTraceSegments);
+  if (angles.size() < 2) return;
+  Vec3 previous = tip_at(angles.front(), front);
+  for (std::size_t i = 1; i < angles.size() && scn->ngeom < scn->maxgeom; ++i) {
+    const Vec3 p = tip_at(angles[i], front);
+    // Lines, not capsules: a capsule is hundreds of triangles, and a few hundred of
+    // them more than halved the frame rate under software rendering (measured).
+    mjvGeom* g = scn->geoms + scn->ngeom++;
+    mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, colour.data());
+    mjv_makeConnector(g, mjGEOM_LINE, width, previous[0], previous[1], previous[2], p[0], p[1], p[2]);
+    g->objtype = mjOBJ_UNKNOWN;
+    g->objid = -1;
+    g->category = mjCAT_DECOR;
+    g->segid = scn->ngeom - 1;
+    g->emission = 0.3f;
     previous = p;
   }
 }

@@ -1,12 +1,15 @@
 // The studio's parts that need no window: the one list of keys (and the user guide's
 // table of it), the layout's regions down to the smallest supported window, the plots'
 // minimum spans, the panel's sentences, the Table I help, numbered output files and the
-// one speed range; the spectrum plot's log axes and its spectra, computed once per plan.
+// one speed range; the spectrum plot's log axes and its spectra, computed once per plan;
+// the vertices of the foot tip's trace.
 #include <gtest/gtest.h>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -18,6 +21,7 @@
 #include "app/studio/spectra_cache.h"
 #include "app/studio/studio_layout.h"
 #include "app/studio/studio_plots.h"
+#include "app/studio/trace_path.h"
 #include "app/studio/ui_text.h"
 #include "studio_test_support.h"
 
@@ -219,6 +223,64 @@ TEST(Speed, TheKeysStopAtTheSlidersRange) {
   EXPECT_EQ(s.speed, kMaxSpeed);
   s.set_speed(100.0);
   EXPECT_EQ(s.speed, kMaxSpeed);
+}
+
+// A damped swing about -0.3 rad (about six turns in 3 s) with a wiggle of 1 mrad at
+// every step, below the turn threshold of 3 mrad.
+std::vector<double> damped_swing_with_wiggle() {
+  std::vector<double> thetas;
+  for (int k = 0; k <= 300; ++k) {
+    const double t = 0.01 * k;
+    thetas.push_back(-0.3 + 1.2 * std::exp(-t) * std::cos(6.0 * t) + 0.001 * ((k % 2) ? 1 : -1));
+  }
+  return thetas;
+}
+
+TEST(TracePath, KeepsEveryTurnAndFollowsTheArcInShortChords) {
+  constexpr double kChord = 0.1, kTurn = 0.003;
+  const std::vector<double> thetas = damped_swing_with_wiggle();
+  const std::vector<double> v = arc_trace_angles(thetas, kChord, kTurn);
+  ASSERT_GE(v.size(), 2u);
+  EXPECT_EQ(v.front(), thetas.front());
+  double step = 0.0, variation = 0.0;
+  int turns = 0;
+  for (std::size_t k = 1; k < thetas.size(); ++k) {
+    step = std::max(step, std::abs(thetas[k] - thetas[k - 1]));
+    variation += std::abs(thetas[k] - thetas[k - 1]);
+  }
+  // The turns of the swing without its wiggle. The vertex at a turn is the leg's
+  // farthest sample, one of the three around the smooth extreme (two steps away the
+  // swing has fallen back by more than the wiggle): within one step of it.
+  for (std::size_t k = 1; k + 1 < thetas.size(); ++k) {
+    const auto smooth = [](std::size_t j) { return 1.2 * std::exp(-0.01 * j) * std::cos(0.06 * j); };
+    const bool extreme = (smooth(k) - smooth(k - 1)) * (smooth(k + 1) - smooth(k)) < 0.0;
+    if (!extreme || std::abs(smooth(k)) < 0.05) continue;  // the last, tiny swings are wiggle
+    ++turns;
+    double nearest = 1e9;
+    for (const double a : v) nearest = std::min(nearest, std::abs(a - thetas[k]));
+    const double local = std::max(std::abs(thetas[k + 1] - thetas[k]), std::abs(thetas[k] - thetas[k - 1]));
+    EXPECT_LE(nearest, local + 1e-12) << "the turn at step " << k << " is not a vertex";
+  }
+  EXPECT_GE(turns, 5);
+  for (std::size_t i = 1; i < v.size(); ++i)
+    EXPECT_LE(std::abs(v[i] - v[i - 1]), kChord + step + 1e-12) << "chord " << i << " strays from the arc";
+  // Every angle the foot passed lies on a drawn segment, up to the turn threshold.
+  for (std::size_t k = 0; k < thetas.size(); ++k) {
+    bool covered = false;
+    for (std::size_t i = 1; i < v.size() && !covered; ++i)
+      covered = thetas[k] >= std::min(v[i - 1], v[i]) - kTurn && thetas[k] <= std::max(v[i - 1], v[i]) + kTurn;
+    EXPECT_TRUE(covered) << "step " << k << " at " << thetas[k] << " rad is not drawn";
+  }
+  // And few segments: a chord per chord length of travel, plus the turns and both ends.
+  EXPECT_LE(static_cast<double>(v.size()), variation / kChord + 2.0 * turns + 2.0);
+  EXPECT_LT(v.size(), thetas.size() / 4);
+}
+
+TEST(TracePath, AFootAtRestOrAWiggleDrawsNoSegment) {
+  EXPECT_TRUE(arc_trace_angles({}, 0.1, 0.003).empty());
+  std::vector<double> rest;
+  for (int k = 0; k < 50; ++k) rest.push_back(0.25 + 0.001 * ((k % 3) - 1));  // a span of 2 mrad
+  EXPECT_EQ(arc_trace_angles(rest, 0.1, 0.003), std::vector<double>{0.25 - 0.001});
 }
 
 }  // namespace
