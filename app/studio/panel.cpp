@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/studio/fixed_window.h"
 #include "app/studio/numbered_path.h"
 #include "app/studio/parameter_help.h"
 #include "app/studio/ui_text.h"
@@ -119,9 +120,7 @@ PanelRequests StudioPanel::draw(StudioSession& session, PanelState& state, ImVec
   state.layout.clear();
   ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
   ImGui::SetNextWindowSize(size, ImGuiCond_Always);
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-                                 ImGuiWindowFlags_NoTitleBar;
+  const ImGuiWindowFlags flags = kFixedWindowFlags | ImGuiWindowFlags_NoTitleBar;
   if (!ImGui::Begin("Hybrid Actuator Studio", nullptr, flags)) {
     ImGui::End();
     return requests;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/studio/fixed_window.h"
 #include "app/studio/ui_text.h"
 
 namespace has::studio {
@@ -52,10 +53,8 @@ std::string run_text(const StudioSession& session) {
 void draw_status_bar(StudioSession& session, PanelState& state, ImVec2 pos, ImVec2 size) {
   ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
   ImGui::SetNextWindowSize(size, ImGuiCond_Always);
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-                                 ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
-                                 ImGuiWindowFlags_NoScrollWithMouse;
+  const ImGuiWindowFlags flags = kFixedWindowFlags | ImGuiWindowFlags_NoTitleBar |
+                                 ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
   if (!ImGui::Begin("##status", nullptr, flags)) {
     ImGui::End();
     return;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "app/studio/fixed_window.h"
 #include "app/studio/plot_widget.h"
 #include "model/reference_dynamics.h"
 
@@ -158,9 +159,7 @@ const PlantParameters& StudioPlots::plant(const StudioSession& session) {
 void StudioPlots::draw(const StudioSession& session, ImVec2 pos, ImVec2 size) {
   ImGui::SetNextWindowPos(pos, ImGuiCond_Always);
   ImGui::SetNextWindowSize(size, ImGuiCond_Always);
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar |
-                                 ImGuiWindowFlags_NoSavedSettings;
+  const ImGuiWindowFlags flags = kFixedWindowFlags | ImGuiWindowFlags_NoScrollbar;
   if (!ImGui::Begin("Plots: plan (blue; pale by signal), MPC plan (light blue), this trial (orange), reference (cyan, dashed)", nullptr, flags)) {
     ImGui::End();
     return;

@@ -94,7 +94,9 @@ PanelRequests StudioUi::draw(StudioSession& session, int fb_width, int fb_height
   view_.bind_framebuffer();
   glDisable(GL_SCISSOR_TEST);
   glViewport(0, 0, fb_width, fb_height);
-  glClearColor(0.10f, 0.10f, 0.12f, 1.0f);
+  // The fixed windows draw no background: this is it (fixed_window.h).
+  const ImVec4 window = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  glClearColor(window.x, window.y, window.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   view_.render(session, view_rect_, state_.view);
   glViewport(0, 0, fb_width, fb_height);
