@@ -9,6 +9,7 @@ add_library(has_render STATIC
   offscreen_context.cpp
   ankle_scene.cpp
   overlay.cpp
+  overlay_text.cpp
   backdrop.cpp
   frame_renderer.cpp
   image_io.cpp

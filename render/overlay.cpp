@@ -27,20 +27,6 @@ std::string format(const char* fmt, double v) {
   return buf;
 }
 
-int text_width(const mjrContext& con, const std::string& s, int font = mjFONT_NORMAL) {
-  int w = 0;
-  for (unsigned char c : s)
-    if (c < 127) w += font == mjFONT_BIG ? con.charWidthBig[c] : con.charWidth[c];
-  return w;
-}
-
-// Text with its bottom-left corner at (x, y): mjr_label centres the text in its
-// rectangle, so give it a transparent rectangle exactly the text's size.
-void text_at(const mjrContext& con, int x, int y, const std::string& s, const float rgb[3]) {
-  const mjrRect r{x, y, std::max(1, text_width(con, s)), con.charHeight};
-  mjr_label(r, mjFONT_NORMAL, s.c_str(), 0, 0, 0, 0, rgb[0], rgb[1], rgb[2], &con);
-}
-
 }  // namespace
 
 OverlayPainter::OverlayPainter(OverlayStyle style)
@@ -78,36 +64,37 @@ OverlayPainter::OverlayPainter(OverlayStyle style)
 OverlayPainter::~OverlayPainter() = default;
 
 void OverlayPainter::draw(const OverlayInfo& info, const OverlayScene& scene,
-                          const mjrRect& viewport, const mjrContext& con) {
+                          const mjrRect& viewport, const mjrContext& con, OverlayText* text) {
   if (viewport.width <= 0 || viewport.height <= 0) return;
+  MujocoOverlayText mujoco_text(con);
+  OverlayText& t = text ? *text : mujoco_text;
   // Below kCompactWidth only the essentials fit beside the ankle: the caption band
   // and the torque bars.
   const bool compact = viewport.width < kCompactWidth;
   draw_text_block(info, compact ? std::numeric_limits<double>::quiet_NaN() : scene.theta,
-                  viewport, con, compact);
-  if (style_.key && !compact) draw_key(scene, viewport, con);
-  draw_torque_bars(info, viewport, con, compact);
-  if (!compact) draw_history(info, viewport, con);
+                  viewport, t, compact);
+  if (style_.key && !compact) draw_key(scene, viewport, t);
+  draw_torque_bars(info, viewport, t, compact);
+  if (!compact) draw_history(info, viewport, con, t);
 }
 
 void OverlayPainter::draw_text_block(const OverlayInfo& info, double theta,
-                                     const mjrRect& viewport, const mjrContext& con,
-                                     bool compact) {
+                                     const mjrRect& viewport, OverlayText& text, bool compact) {
   // A caption band across the top: the title on the left, the time on the right.
-  const int ch = con.charHeight, pad = std::max(3, ch / 4);
+  const int ch = text.line_height(), pad = std::max(3, ch / 4);
   const int band_h = ch + 2 * pad;
   const int band_bottom = viewport.bottom + viewport.height - band_h;
   mjr_rectangle({viewport.left, band_bottom, viewport.width, band_h}, 0.0f, 0.0f, 0.0f, 0.6f);
   const float white[3] = {1, 1, 1};
   const std::string time = format("t = %.2f s", info.time);
-  const int time_w = text_width(con, time);
-  text_at(con, viewport.left + viewport.width - 2 * pad - time_w, band_bottom + pad, time, white);
+  const int time_w = text.width(time);
+  text.text(viewport.left + viewport.width - 2 * pad - time_w, band_bottom + pad, time, white);
   if (!info.title.empty()) {
     // Cut a title that would run into the time.
     std::string title = info.title;
     const int room = viewport.width - time_w - 6 * pad;
-    while (!title.empty() && text_width(con, title) > room) title.pop_back();
-    text_at(con, viewport.left + 2 * pad, band_bottom + pad, title, white);
+    while (!title.empty() && text.width(title) > room) title.pop_back();
+    text.text(viewport.left + 2 * pad, band_bottom + pad, title, white);
   }
 
   if (compact) return;
@@ -128,40 +115,40 @@ void OverlayPainter::draw_text_block(const OverlayInfo& info, double theta,
     line("cost", format("%.3g", info.cost));  // costs span 1e-5 (motor) to 10
   line("target", format("%+.2f rad", info.target_theta));
   if (std::isfinite(theta)) line("angle", format("%+.2f rad", theta));
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rest, labels.c_str(), values.c_str(), &con);
+  text.block(mjGRID_TOPLEFT, rest, labels, values);
 }
 
 void OverlayPainter::draw_key(const OverlayScene& scene, const mjrRect& viewport,
-                              const mjrContext& con) {
+                              OverlayText& text) {
   // Top right, below the caption band: what the colours and shapes in the scene mean.
   std::string lines = "orange: pressure\ndashed: slack\narc: motor torque";
   if (scene.ghosts) lines += "\npale links: plan";
   int widest = 0;
   for (std::size_t start = 0;;) {
     const std::size_t end = lines.find('\n', start);
-    widest = std::max(widest, text_width(con, lines.substr(start, end - start)));
+    widest = std::max(widest, text.width(lines.substr(start, end - start)));
     if (end == std::string::npos) break;
     start = end + 1;
   }
   // Only where it fits beside the ankle (the crossbar ends at about 63 % of the width).
   if (widest + 3 * kOverlayPad > 0.35 * viewport.width) return;
-  const int ch = con.charHeight, pad = std::max(3, ch / 4);
+  const int ch = text.line_height(), pad = std::max(3, ch / 4);
   mjrRect rest = viewport;
   rest.height = std::max(0, viewport.height - (ch + 2 * pad) - 2);
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, rest, lines.c_str(), nullptr, &con);
+  text.block(mjGRID_TOPRIGHT, rest, lines, "");
 }
 
 void OverlayPainter::draw_torque_bars(const OverlayInfo& info, const mjrRect& viewport,
-                                      const mjrContext& con, bool compact) {
-  const int ch = con.charHeight;
+                                      OverlayText& text, bool compact) {
+  const int ch = text.line_height();
   const int pad = std::max(4, ch / 3);
   const double scale = style_.torque_full_scale > 0.0 ? style_.torque_full_scale : 16.0;
   const std::string names[2] = {"muscles", "motor"};
   const double taus[2] = {info.tau_a, info.tau_m};
   const float* colours[2] = {kMuscleRgb, kMotorRgb};
 
-  const int label_w = std::max(text_width(con, names[0]), text_width(con, names[1])) + pad;
-  const int value_w = text_width(con, "-00.0") + pad;
+  const int label_w = std::max(text.width(names[0]), text.width(names[1])) + pad;
+  const int value_w = text.width("-00.0") + pad;
   const int min_track = 60;
   const int panel_w = std::min(
       viewport.width - 2 * kOverlayPad,
@@ -173,11 +160,10 @@ void OverlayPainter::draw_torque_bars(const OverlayInfo& info, const mjrRect& vi
   mjr_rectangle({left, bottom, panel_w, panel_h}, 0, 0, 0, 0.55f);
 
   const float white[3] = {1, 1, 1}, grey[3] = {0.75f, 0.75f, 0.75f};
-  text_at(con, left + pad, bottom + panel_h - pad - ch, "torque [N m]", white);
+  text.text(left + pad, bottom + panel_h - pad - ch, "torque [N m]", white);
   if (!compact) {
     const std::string scale_txt = format("scale +-%g", scale);
-    text_at(con, left + panel_w - pad - text_width(con, scale_txt),
-            bottom + panel_h - pad - ch, scale_txt, grey);
+    text.text(left + panel_w - pad - text.width(scale_txt), bottom + panel_h - pad - ch, scale_txt, grey);
   }
 
   const int track_left = left + pad + label_w;
@@ -186,7 +172,7 @@ void OverlayPainter::draw_torque_bars(const OverlayInfo& info, const mjrRect& vi
   const int centre = track_left + half;
   for (int k = 0; k < 2; ++k) {
     const int row_bottom = bottom + pad + (1 - k) * row_h;
-    text_at(con, left + pad, row_bottom + pad / 2, names[k], colours[k]);
+    text.text(left + pad, row_bottom + pad / 2, names[k], colours[k]);
     // Track, ticks every 5 N m, the bar, then the zero line on top.
     mjr_rectangle({track_left, row_bottom, 2 * half, ch}, 1, 1, 1, 0.15f);
     for (double t = 5.0; t < scale; t += 5.0) {
@@ -203,13 +189,12 @@ void OverlayPainter::draw_torque_bars(const OverlayInfo& info, const mjrRect& vi
                     colours[k][2], 1.0f);
     }
     mjr_rectangle({centre - 1, row_bottom - 1, 2, ch + 2}, 1, 1, 1, 1);
-    text_at(con, track_left + 2 * half + pad, row_bottom + pad / 2,
-            format("%+.1f", tau), white);
+    text.text(track_left + 2 * half + pad, row_bottom + pad / 2, format("%+.1f", tau), white);
   }
 }
 
 void OverlayPainter::draw_history(const OverlayInfo& info, const mjrRect& viewport,
-                                  const mjrContext& con) {
+                                  const mjrContext& con, OverlayText& text) {
   mjvFigure& f = *figure_;
   const std::size_t n = std::min({info.history_t.size(), info.history_tau_a.size(),
                                   info.history_tau_m.size()});
@@ -249,7 +234,7 @@ void OverlayPainter::draw_history(const OverlayInfo& info, const mjrRect& viewpo
   f.range[1][1] = ymax;
 
   // A panel with a header naming the lines in their colours, the figure below it.
-  const int ch = con.charHeight, pad = std::max(4, ch / 3);
+  const int ch = text.line_height(), pad = std::max(4, ch / 3);
   const int w = std::max(120, static_cast<int>(0.40 * viewport.width));
   const int h = std::max(90, static_cast<int>(0.36 * viewport.height));
   const int left = viewport.left + viewport.width - w - kOverlayPad;
@@ -258,11 +243,11 @@ void OverlayPainter::draw_history(const OverlayInfo& info, const mjrRect& viewpo
   const int header_y = bottom + h - pad - ch;
   int x = left + pad;
   const float white[3] = {1, 1, 1};
-  text_at(con, x, header_y, "muscles", kMuscleRgb);
-  x += text_width(con, "muscles") + text_width(con, "  ");
-  text_at(con, x, header_y, "motor", kMotorRgb);
+  text.text(x, header_y, "muscles", kMuscleRgb);
+  x += text.width("muscles") + text.width("  ");
+  text.text(x, header_y, "motor", kMotorRgb);
   const std::string unit = "[N m]";
-  text_at(con, left + w - pad - text_width(con, unit), header_y, unit, white);
+  text.text(left + w - pad - text.width(unit), header_y, unit, white);
   const mjrRect rect{left, bottom, w, h - ch - pad};
   mjr_figure(rect, &f, &con);
 }

@@ -18,6 +18,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "render/overlay_text.h"
+
 namespace has {
 
 struct OverlayInfo {
@@ -51,19 +53,22 @@ class OverlayPainter {
   OverlayPainter& operator=(const OverlayPainter&) = delete;
 
   // Draws into the current framebuffer of `con` (its GL context must be current),
-  // inside `viewport` (pixels, origin bottom left).
+  // inside `viewport` (pixels, origin bottom left). The text goes to `text`, or with
+  // MuJoCo's own functions if it is null (overlay_text.h); the boxes, bars and the
+  // figure are MuJoCo's.
   void draw(const OverlayInfo& info, const OverlayScene& scene, const mjrRect& viewport,
-            const mjrContext& con);
+            const mjrContext& con, OverlayText* text = nullptr);
 
   const OverlayStyle& style() const { return style_; }
 
  private:
   void draw_text_block(const OverlayInfo& info, double theta, const mjrRect& viewport,
-                       const mjrContext& con, bool compact);
-  void draw_key(const OverlayScene& scene, const mjrRect& viewport, const mjrContext& con);
-  void draw_torque_bars(const OverlayInfo& info, const mjrRect& viewport,
-                        const mjrContext& con, bool compact);
-  void draw_history(const OverlayInfo& info, const mjrRect& viewport, const mjrContext& con);
+                       OverlayText& text, bool compact);
+  void draw_key(const OverlayScene& scene, const mjrRect& viewport, OverlayText& text);
+  void draw_torque_bars(const OverlayInfo& info, const mjrRect& viewport, OverlayText& text,
+                        bool compact);
+  void draw_history(const OverlayInfo& info, const mjrRect& viewport, const mjrContext& con,
+                    OverlayText& text);
 
   OverlayStyle style_;
   std::unique_ptr<mjvFigure> figure_;  // about 800 kB of line buffers: on the heap

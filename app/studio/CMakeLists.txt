@@ -28,6 +28,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 add_library(has_studio STATIC
   gl_provider.cpp
+  imgui_overlay_text.cpp
   input_queue.cpp
   key_bindings.cpp
   key_chord.cpp

@@ -8,6 +8,7 @@
 
 #include <backends/imgui_impl_opengl2.h>
 
+#include "app/studio/imgui_overlay_text.h"
 #include "app/studio/key_bindings.h"
 #include "app/studio/status_bar.h"
 
@@ -88,8 +89,8 @@ PanelRequests StudioUi::draw(StudioSession& session, int fb_width, int fb_height
   }
   state_.selected = view_.selected_name();
   state_.camera_name = view_.camera_name();
-  ImGui::Render();
 
+  // The view first: its overlay's text goes into this frame's ImGui draw data.
   view_.sync(session);
   view_.bind_framebuffer();
   glDisable(GL_SCISSOR_TEST);
@@ -98,7 +99,9 @@ PanelRequests StudioUi::draw(StudioSession& session, int fb_width, int fb_height
   const ImVec4 window = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
   glClearColor(window.x, window.y, window.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  view_.render(session, view_rect_, state_.view);
+  ImGuiOverlayText overlay_text(fb_height, scale_x, scale_y);
+  view_.render(session, view_rect_, state_.view, &overlay_text);
+  ImGui::Render();
   glViewport(0, 0, fb_width, fb_height);
   glActiveTexture(GL_TEXTURE0);  // see StudioView::render: ImGui draws on unit 0
   ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());

@@ -216,7 +216,8 @@ OverlayInfo StudioView::overlay_info(const StudioSession& session) const {
   return info;
 }
 
-void StudioView::render(StudioSession& session, const mjrRect& viewport, const ViewOptions& options) {
+void StudioView::render(StudioSession& session, const mjrRect& viewport, const ViewOptions& options,
+                        OverlayText* text) {
   sync(session);
   if (viewport.width <= 0 || viewport.height <= 0) return;
   mjData* d = shown_data(session);
@@ -255,7 +256,7 @@ void StudioView::render(StudioSession& session, const mjrRect& viewport, const V
     OverlayScene facts;
     facts.theta = scene_->theta();
     facts.ghosts = !ghosts.empty();
-    overlay_.draw(overlay_info(session), facts, viewport, con_);
+    overlay_.draw(overlay_info(session), facts, viewport, con_, text);
   }
   // mjr_render may leave another texture unit active (shadows, skybox, reflections);
   // ImGui's OpenGL2 back-end draws on unit 0 and shows nothing otherwise.

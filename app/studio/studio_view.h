@@ -52,7 +52,9 @@ class StudioView {
   void sync(const StudioSession& session);
   // Binds the framebuffer the studio draws into (offscreen or the window's).
   void bind_framebuffer();
-  void render(StudioSession& session, const mjrRect& viewport, const ViewOptions& options);
+  // The overlay's text goes to `text` (MuJoCo's own if null; render/overlay_text.h).
+  void render(StudioSession& session, const mjrRect& viewport, const ViewOptions& options,
+              OverlayText* text = nullptr);
 
   // Mouse, in units of the viewport height (MuJoCo's convention): button 0 left
   // (rotate), 1 right (pan), 2 middle (zoom); shift turns rotation and panning

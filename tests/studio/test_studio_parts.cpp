@@ -2,7 +2,7 @@
 // table of it), the layout's regions down to the smallest supported window, the plots'
 // minimum spans, the panel's sentences, the Table I help, numbered output files and the
 // one speed range; the spectrum plot's log axes and its spectra, computed once per plan;
-// the vertices of the foot tip's trace.
+// the vertices of the foot tip's trace; where the view overlay's ImGui text lands.
 #include <gtest/gtest.h>
 
 #define GLFW_INCLUDE_NONE
@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <set>
 
+#include "app/studio/imgui_overlay_text.h"
 #include "app/studio/key_bindings.h"
 #include "app/studio/numbered_path.h"
 #include "app/studio/parameter_help.h"
@@ -281,6 +282,66 @@ TEST(TracePath, AFootAtRestOrAWiggleDrawsNoSegment) {
   std::vector<double> rest;
   for (int k = 0; k < 50; ++k) rest.push_back(0.25 + 0.001 * ((k % 3) - 1));  // a span of 2 mrad
   EXPECT_EQ(arc_trace_angles(rest, 0.1, 0.003), std::vector<double>{0.25 - 0.001});
+}
+
+// The bounding box of the background draw list's vertices from index `from` on.
+struct VertexBox {
+  float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
+};
+VertexBox vertices_since(int from) {
+  VertexBox b;
+  const ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  for (int i = from; i < dl->VtxBuffer.Size; ++i) {
+    const ImVec2 p = dl->VtxBuffer[i].pos;
+    b.x0 = std::min(b.x0, p.x), b.y0 = std::min(b.y0, p.y), b.x1 = std::max(b.x1, p.x), b.y1 = std::max(b.y1, p.y);
+  }
+  return b;
+}
+
+TEST(ImGuiOverlayText, PutsTextAndBlocksAtTheirFramebufferPixels) {
+  // A HiDPI-like frame: 640x300 display units, 1280x600 framebuffer pixels.
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(640.0f, 300.0f);
+  io.DisplayFramebufferScale = ImVec2(2.0f, 2.0f);
+  unsigned char* pixels = nullptr;
+  int tex_w = 0, tex_h = 0;
+  io.Fonts->GetTexDataAsRGBA32(&pixels, &tex_w, &tex_h);
+  ImGui::NewFrame();
+  ImGuiOverlayText t(600, 2.0f, 2.0f);
+  const int lh = t.line_height();
+  EXPECT_EQ(lh, static_cast<int>(std::ceil(2.0f * ImGui::GetFontSize())));
+  EXPECT_EQ(t.width("Wm"), static_cast<int>(std::ceil(2.0f * ImGui::CalcTextSize("Wm").x)));
+  const float white[3] = {1.0f, 1.0f, 1.0f};
+
+  // Text whose line's bottom-left is at framebuffer (100, 50): display x from 50, and its
+  // line from y = (600 - 50 - lh) / 2 down to (600 - 50) / 2 (ImGui's y runs down).
+  int from = ImGui::GetBackgroundDrawList()->VtxBuffer.Size;
+  t.text(100, 50, "Wm", white);
+  VertexBox b = vertices_since(from);
+  EXPECT_GE(b.x0, 50.0f - 0.5f);
+  EXPECT_LE(b.x1, (100.0f + t.width("Wm")) / 2.0f + 0.5f);
+  EXPECT_GE(b.y0, (600.0f - 50.0f - lh) / 2.0f - 0.5f);
+  EXPECT_LE(b.y1, (600.0f - 50.0f) / 2.0f + 0.5f);
+  EXPECT_GT(b.y1 - b.y0, 0.25f * lh / 2.0f) << "no glyphs drawn";
+
+  // Blocks in the corners of framebuffer rect (200, 100) 400 x 300: its top edge is at
+  // framebuffer y 400, display y (600 - 400) / 2 = 100; its sides at display x 100, 300.
+  const mjrRect rect{200, 100, 400, 300};
+  from = ImGui::GetBackgroundDrawList()->VtxBuffer.Size;
+  t.block(mjGRID_TOPRIGHT, rect, "key\nlonger key", "");
+  b = vertices_since(from);
+  EXPECT_NEAR(b.x1, 300.0f, 0.5f);
+  EXPECT_NEAR(b.y0, 100.0f, 0.5f);
+  EXPECT_GT(b.y1 - b.y0, 2.0f * lh / 2.0f) << "two lines need at least two line heights";
+  from = ImGui::GetBackgroundDrawList()->VtxBuffer.Size;
+  t.block(mjGRID_TOPLEFT, rect, "cost\ntarget", "0.1\n+0.00 rad");
+  b = vertices_since(from);
+  EXPECT_NEAR(b.x0, 100.0f, 0.5f);
+  EXPECT_NEAR(b.y0, 100.0f, 0.5f);
+  EXPECT_GT(b.x1 - b.x0, (t.width("target") + t.width("+0.00 rad")) / 2.0f) << "both columns fit";
+  ImGui::EndFrame();
+  ImGui::DestroyContext();
 }
 
 }  // namespace
