@@ -302,6 +302,7 @@ TEST(ImGuiOverlayText, PutsTextAndBlocksAtTheirFramebufferPixels) {
   // A HiDPI-like frame: 640x300 display units, 1280x600 framebuffer pixels.
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // no imgui.ini in the working folder
   io.DisplaySize = ImVec2(640.0f, 300.0f);
   io.DisplayFramebufferScale = ImVec2(2.0f, 2.0f);
   unsigned char* pixels = nullptr;
