@@ -28,6 +28,7 @@ constexpr double kTraceChordRad = 0.1;
 constexpr double kTraceTurnRad = 0.003;
 constexpr int kGhostEverySteps = 10;  // a ghost per tenth of a second at dt = 0.01
 constexpr int kMaxGeoms = 4000;
+constexpr int kViewSlices = 16, kViewStacks = 8;  // MuJoCo's defaults: 28 and 16
 
 // The free camera that frames the ankle like the MJCF's "side" camera, aimed a little
 // low so the ankle sits in the upper part of the view, clear of the overlay's torque
@@ -77,6 +78,12 @@ void StudioView::rebuild(const StudioSession& session) {
   model_->vis.global.offwidth = offscreen_ ? width_ : 256;
   model_->vis.global.offheight = offscreen_ ? height_ : 256;
   model_->vis.quality.offsamples = 0;
+  // Software GL transforms and lights every vertex on the drawing thread: at MuJoCo's
+  // default tessellation (28 slices, 16 stacks) the view's capsules and cylinders were
+  // about half of the frame's CPU time. Half as many slices and stacks look the same
+  // at the view's size and drew the idle window frame in 15 to 18 ms instead of 25.
+  model_->vis.quality.numslices = std::min(model_->vis.quality.numslices, kViewSlices);
+  model_->vis.quality.numstacks = std::min(model_->vis.quality.numstacks, kViewStacks);
   idle_.reset(mj_makeData(model_.get()));
   kinematics_.reset(mj_makeData(model_.get()));
   scene_ = std::make_unique<AnkleScene>(model_.get(), kMaxGeoms);
