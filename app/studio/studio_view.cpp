@@ -21,11 +21,10 @@ using Vec3 = Eigen::Vector3d;
 // Trace colours: the plan in the ghosts' blue, the executed path in a warm orange.
 constexpr Rgba kPlannedTrace = {0.20f, 0.45f, 0.95f, 0.9f};
 constexpr Rgba kExecutedTrace = {0.90f, 0.35f, 0.05f, 1.0f};
-constexpr int kMaxTraceSegments = 240;
 // The foot tip is about 0.77 m from the joint: a 0.1 rad chord strays 1 mm from its arc
-// (a third of a pixel at the default zoom), and 0.003 rad (2 mm) of wiggle is no turn.
+// (a third of a pixel at the default zoom), and a swing of 0.003 rad (2 mm) is at rest.
 constexpr double kTraceChordRad = 0.1;
-constexpr double kTraceTurnRad = 0.003;
+constexpr double kTraceRestRad = 0.003;
 constexpr int kGhostEverySteps = 10;  // a ghost per tenth of a second at dt = 0.01
 constexpr int kMaxGeoms = 4000;
 constexpr int kViewSlices = 16, kViewStacks = 8;  // MuJoCo's defaults: 28 and 16
@@ -40,15 +39,6 @@ void frame_ankle(mjvCamera* cam) {
   cam->azimuth = home.azimuth;
   cam->elevation = home.elevation;
   cam->distance = home.distance;
-}
-
-// Thinned evenly to at most n + 1 points, keeping the first and the last.
-std::vector<double> thinned(const std::vector<double>& v, int n) {
-  if (static_cast<int>(v.size()) <= n + 1) return v;
-  std::vector<double> out;
-  for (int i = 0; i <= n; ++i)
-    out.push_back(v[static_cast<std::size_t>(std::lround(static_cast<double>(i) * (v.size() - 1) / n))]);
-  return out;
 }
 
 }  // namespace
@@ -146,8 +136,7 @@ Vec3 StudioView::tip_at(double theta, double front) {
 
 void StudioView::add_trace(const std::vector<double>& thetas, const Rgba& colour, double width, double front) {
   mjvScene* scn = scene_->scene();
-  const std::vector<double> angles =
-      thinned(arc_trace_angles(thetas, kTraceChordRad, kTraceTurnRad), kMaxTraceSegments);
+  const std::vector<double> angles = arc_trace_angles(thetas, kTraceChordRad, kTraceRestRad);
   if (angles.size() < 2) return;
   Vec3 previous = tip_at(angles.front(), front);
   for (std::size_t i = 1; i < angles.size() && scn->ngeom < scn->maxgeom; ++i) {

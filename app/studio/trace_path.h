@@ -1,19 +1,19 @@
-// The angles a trace of the foot tip needs. The tip moves on a circle about the joint,
-// so its path is the arc it sweeps, back and forth: a line through the angles it turns
-// at, with chords short enough to follow the arc, draws the same pixels as a segment
-// per control step. Under software rendering every segment is a draw call with its own
-// state changes (about 5 us each; 480 of them cost 2 to 3 ms of a frame, measured).
+// The angles a trace of the foot tip needs. The tip moves on one circle about the joint,
+// so the angles it has passed form one interval, from the smallest to the largest, and
+// the pixels of its path are that arc however often it swung back and forth over it. A
+// segment per control step (up to 480 line geoms, each a draw call under software
+// rendering), or one per turn (as many as a long trial's wiggles), draws the same
+// pixels; this draws a fixed handful, whatever the trial's length.
 #pragma once
 
 #include <vector>
 
 namespace has::studio {
 
-// The vertices of the trace of `thetas` (rad, in time order): the first angle, every
-// angle where the motion turns back by more than `turn_rad` (smaller wiggles are not
-// turns), an angle at least every `chord_rad` of monotone travel, and the farthest
-// angle of the last leg. Every input angle lies on a drawn segment, up to `turn_rad`.
+// The arc of `thetas` (rad, any order) from its smallest to its largest angle, in
+// ascending chords of at most `chord_rad`. A span of at most `rest_rad` (a foot at rest,
+// or wiggling in place) is the first angle alone: no segment.
 std::vector<double> arc_trace_angles(const std::vector<double>& thetas, double chord_rad,
-                                     double turn_rad);
+                                     double rest_rad);
 
 }  // namespace has::studio

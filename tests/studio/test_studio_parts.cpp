@@ -227,7 +227,7 @@ TEST(Speed, TheKeysStopAtTheSlidersRange) {
 }
 
 // A damped swing about -0.3 rad (about six turns in 3 s) with a wiggle of 1 mrad at
-// every step, below the turn threshold of 3 mrad.
+// every step.
 std::vector<double> damped_swing_with_wiggle() {
   std::vector<double> thetas;
   for (int k = 0; k <= 300; ++k) {
@@ -237,51 +237,32 @@ std::vector<double> damped_swing_with_wiggle() {
   return thetas;
 }
 
-TEST(TracePath, KeepsEveryTurnAndFollowsTheArcInShortChords) {
-  constexpr double kChord = 0.1, kTurn = 0.003;
+TEST(TracePath, IsTheSweptArcInAscendingChordsOfAtMostTheChordLength) {
+  constexpr double kChord = 0.1, kRest = 0.003;
   const std::vector<double> thetas = damped_swing_with_wiggle();
-  const std::vector<double> v = arc_trace_angles(thetas, kChord, kTurn);
+  const std::vector<double> v = arc_trace_angles(thetas, kChord, kRest);
+  const auto [lo, hi] = std::minmax_element(thetas.begin(), thetas.end());
   ASSERT_GE(v.size(), 2u);
-  EXPECT_EQ(v.front(), thetas.front());
-  double step = 0.0, variation = 0.0;
-  int turns = 0;
-  for (std::size_t k = 1; k < thetas.size(); ++k) {
-    step = std::max(step, std::abs(thetas[k] - thetas[k - 1]));
-    variation += std::abs(thetas[k] - thetas[k - 1]);
+  // From the smallest angle passed to the largest: every angle passed is on the line,
+  // and nothing beyond it is drawn.
+  EXPECT_EQ(v.front(), *lo);
+  EXPECT_EQ(v.back(), *hi);
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    EXPECT_GT(v[i], v[i - 1]) << "vertex " << i << " goes back over the arc";
+    EXPECT_LE(v[i] - v[i - 1], kChord + 1e-12) << "chord " << i << " strays from the arc";
   }
-  // The turns of the swing without its wiggle. The vertex at a turn is the leg's
-  // farthest sample, one of the three around the smooth extreme (two steps away the
-  // swing has fallen back by more than the wiggle): within one step of it.
-  for (std::size_t k = 1; k + 1 < thetas.size(); ++k) {
-    const auto smooth = [](std::size_t j) { return 1.2 * std::exp(-0.01 * j) * std::cos(0.06 * j); };
-    const bool extreme = (smooth(k) - smooth(k - 1)) * (smooth(k + 1) - smooth(k)) < 0.0;
-    if (!extreme || std::abs(smooth(k)) < 0.05) continue;  // the last, tiny swings are wiggle
-    ++turns;
-    double nearest = 1e9;
-    for (const double a : v) nearest = std::min(nearest, std::abs(a - thetas[k]));
-    const double local = std::max(std::abs(thetas[k + 1] - thetas[k]), std::abs(thetas[k] - thetas[k - 1]));
-    EXPECT_LE(nearest, local + 1e-12) << "the turn at step " << k << " is not a vertex";
-  }
-  EXPECT_GE(turns, 5);
-  for (std::size_t i = 1; i < v.size(); ++i)
-    EXPECT_LE(std::abs(v[i] - v[i - 1]), kChord + step + 1e-12) << "chord " << i << " strays from the arc";
-  // Every angle the foot passed lies on a drawn segment, up to the turn threshold.
-  for (std::size_t k = 0; k < thetas.size(); ++k) {
-    bool covered = false;
-    for (std::size_t i = 1; i < v.size() && !covered; ++i)
-      covered = thetas[k] >= std::min(v[i - 1], v[i]) - kTurn && thetas[k] <= std::max(v[i - 1], v[i]) + kTurn;
-    EXPECT_TRUE(covered) << "step " << k << " at " << thetas[k] << " rad is not drawn";
-  }
-  // And few segments: a chord per chord length of travel, plus the turns and both ends.
-  EXPECT_LE(static_cast<double>(v.size()), variation / kChord + 2.0 * turns + 2.0);
-  EXPECT_LT(v.size(), thetas.size() / 4);
+  // As few chords as that allows: the swing's six turns add none.
+  EXPECT_EQ(v.size(), static_cast<std::size_t>(std::ceil((*hi - *lo) / kChord)) + 1);
 }
 
-TEST(TracePath, AFootAtRestOrAWiggleDrawsNoSegment) {
+TEST(TracePath, AFootAtRestOrAWiggleInPlaceDrawsNoSegment) {
   EXPECT_TRUE(arc_trace_angles({}, 0.1, 0.003).empty());
   std::vector<double> rest;
   for (int k = 0; k < 50; ++k) rest.push_back(0.25 + 0.001 * ((k % 3) - 1));  // a span of 2 mrad
   EXPECT_EQ(arc_trace_angles(rest, 0.1, 0.003), std::vector<double>{0.25 - 0.001});
+  // Just beyond the rest span: one chord.
+  rest.push_back(0.2535);
+  EXPECT_EQ(arc_trace_angles(rest, 0.1, 0.003), (std::vector<double>{0.249, 0.2535}));
 }
 
 // The bounding box of the background draw list's vertices from index `from` on.
