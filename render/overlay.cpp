@@ -10,7 +10,6 @@ namespace {
 
 constexpr float kMuscleRgb[3] = {0.98f, 0.50f, 0.15f};
 constexpr float kMotorRgb[3] = {0.20f, 0.88f, 0.38f};
-constexpr int kOverlayPad = 5;  // mjr_overlay's own padding (render_gl2.c)
 constexpr int kCompactWidth = 480;
 
 // The smallest of 1, 2, 5 times a power of ten at or above v (v > 0).

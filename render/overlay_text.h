@@ -12,6 +12,10 @@
 
 namespace has {
 
+// mjr_overlay's padding around and between its blocks' text (render_gl2.c), which the
+// overlay's layout and other block drawers follow.
+inline constexpr int kOverlayPad = 5;
+
 class OverlayText {
  public:
   virtual ~OverlayText() = default;

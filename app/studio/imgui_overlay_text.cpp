@@ -9,7 +9,6 @@
 namespace has::studio {
 namespace {
 
-constexpr int kBlockPad = 5;  // as mjr_overlay's
 constexpr float kLabelGrey = 0.80f;
 
 std::vector<std::string> lines_of(const std::string& s) {
@@ -51,10 +50,10 @@ void ImGuiOverlayText::block(int grid, const mjrRect& rect, const std::string& l
   int left_w = 0, right_w = 0;
   for (const std::string& s : left) left_w = std::max(left_w, width(s));
   for (const std::string& s : right) right_w = std::max(right_w, width(s));
-  const int row = line_height() + kBlockPad / 2;
+  const int row = line_height() + kOverlayPad / 2;
   const int rows = static_cast<int>(std::max(left.size(), right.size()));
-  const int box_w = left_w + 2 * kBlockPad + (right.empty() ? 0 : right_w + 2 * kBlockPad);
-  const int box_h = rows * row + 2 * kBlockPad;
+  const int box_w = left_w + 2 * kOverlayPad + (right.empty() ? 0 : right_w + 2 * kOverlayPad);
+  const int box_h = rows * row + 2 * kOverlayPad;
   const int box_left = grid == mjGRID_TOPRIGHT ? rect.left + rect.width - box_w : rect.left;
   const int box_top = rect.bottom + rect.height;  // framebuffer y of the box's top edge
   const ImVec2 min(static_cast<float>(box_left) / scale_x_, (fb_height_ - static_cast<float>(box_top)) / scale_y_);
@@ -63,9 +62,9 @@ void ImGuiOverlayText::block(int grid, const mjrRect& rect, const std::string& l
   ImGui::GetBackgroundDrawList()->AddRectFilled(min, max, IM_COL32(0, 0, 0, 115));
   const float grey[3] = {kLabelGrey, kLabelGrey, kLabelGrey}, white[3] = {1.0f, 1.0f, 1.0f};
   for (int i = 0; i < rows; ++i) {
-    const int baseline = box_top - kBlockPad - (i + 1) * row + kBlockPad / 2;
-    if (i < static_cast<int>(left.size())) text(box_left + kBlockPad, baseline, left[i], right.empty() ? white : grey);
-    if (i < static_cast<int>(right.size())) text(box_left + left_w + 3 * kBlockPad, baseline, right[i], white);
+    const int baseline = box_top - kOverlayPad - (i + 1) * row + kOverlayPad / 2;
+    if (i < static_cast<int>(left.size())) text(box_left + kOverlayPad, baseline, left[i], right.empty() ? white : grey);
+    if (i < static_cast<int>(right.size())) text(box_left + left_w + 3 * kOverlayPad, baseline, right[i], white);
   }
 }
 

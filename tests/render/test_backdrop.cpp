@@ -8,7 +8,6 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <memory>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -20,31 +19,26 @@
 namespace has {
 namespace {
 
-struct ModelFree {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-using OwnedModel = std::unique_ptr<mjModel, ModelFree>;
-
 // A 2D texture before the skybox, so the skybox is not texture 0.
 constexpr const char* kTwoTextures = R"(<mujoco><asset>
   <texture name="plain" type="2d" builtin="flat" rgb1="0.9 0.1 0.1" width="8" height="8"/>
   <texture name="sky" type="skybox" builtin="gradient" rgb1="1 1 1" rgb2="0 0 0" width="16" height="16"/>
 </asset><worldbody><geom type="sphere" size="0.1"/></worldbody></mujoco>)";
 
-OwnedModel model_from(const char* xml) {
+ModelPtr model_from(const char* xml) {
   mjVFS vfs;
   mj_defaultVFS(&vfs);
   mj_makeEmptyFileVFS(&vfs, "m.xml", static_cast<int>(std::strlen(xml)));
   std::memcpy(vfs.filedata[0], xml, std::strlen(xml));
   char error[500] = "";
-  OwnedModel m(mj_loadXML("m.xml", &vfs, error, sizeof(error)));
+  ModelPtr m(mj_loadXML("m.xml", &vfs, error, sizeof(error)));
   mj_deleteVFS(&vfs);
   EXPECT_TRUE(m) << error;
   return m;
 }
 
 TEST(Backdrop, IsTheMeanOfTheSkyboxTextureAndOfNoOther) {
-  OwnedModel m = model_from(kTwoTextures);
+  ModelPtr m = model_from(kTwoTextures);
   ASSERT_TRUE(m);
   ASSERT_EQ(m->ntex, 2);
   ASSERT_EQ(m->tex_type[1], mjTEXTURE_SKYBOX);
@@ -62,7 +56,7 @@ TEST(Backdrop, IsTheMeanOfTheSkyboxTextureAndOfNoOther) {
   const double expected[3] = {(60 + 3 * 20) / 4.0 / 255, (120 + 3 * 40) / 4.0 / 255, (200 + 3 * 250) / 4.0 / 255};
   for (int c = 0; c < 3; ++c) EXPECT_NEAR((*mean)[c], expected[c], 1e-6) << "channel " << c;
 
-  OwnedModel plain = model_from(R"(<mujoco><worldbody><geom type="sphere" size="0.1"/></worldbody></mujoco>)");
+  ModelPtr plain = model_from(R"(<mujoco><worldbody><geom type="sphere" size="0.1"/></worldbody></mujoco>)");
   ASSERT_TRUE(plain);
   EXPECT_FALSE(skybox_mean_rgb(plain.get())) << "a model without a skybox has no backdrop";
 }
