@@ -2,7 +2,8 @@
 # Where the studio's idle frame spends its time (docs/user-guide.md, "Where the idle
 # frame's time goes"). Builds the studio once more, in a worktree of HEAD with
 # docs/bench/frame_breakdown/frame_parts.patch applied: environment switches that
-# leave one part of the frame out (never in the shipped studio: a getenv per frame).
+# leave one part of the frame out or put back what the shipped studio replaced (never
+# in the shipped studio: a getenv per frame).
 # Then runs the idle phase (docs/bench/frame_breakdown/idle.txt) with each switch, twice,
 # in a window under Xvfb and headless, and prints fps and the p50 / p99 frame times.
 #   bash scripts/frame_breakdown.sh [OUT]   default: out/frame_breakdown
