@@ -29,7 +29,11 @@ cmake --build build -j2 --target optimality_suite
 per=10
 if [[ -n "${SCENARIOS:-}" ]]; then
   read -r -a part_ids <<<"$SCENARIOS"
+  for i in "${part_ids[@]}"; do
+    [[ "$i" =~ ^[0-9]+$ ]] || { echo "optimality: SCENARIOS holds '$i', not a scenario index" >&2; exit 1; }
+  done
   per=1
+  # One scenario per part: count only has to lie past the largest index (run_part's n).
   count=$(( $(printf '%s\n' "${part_ids[@]}" | sort -n | tail -1) + 1 ))
 else
   part_ids=()
