@@ -5,7 +5,7 @@
 // which is C1 with psi' = -max(0, lambda - rho c) and psi'' = rho where the row is
 // pressed (lambda - rho c > 0), zero elsewhere. ILQG minimises the priced problem; the
 // outer loop updates lambda <- max(0, lambda - rho c) and raises rho while the largest
-// violation does not shrink, until it is below a tolerance.
+// violation does not shrink, until it is below a tolerance and the inner solve converged.
 //
 // Why linear rows only: that is what a plant held in one mode per knot needs (a
 // string margin of the ankle is linear in the state), and their psi'' is exact
@@ -145,7 +145,7 @@ struct AugmentedLagrangianResult {
   std::vector<LinearStateRow<NX>> rows;
   int outer_iterations = 0;
   int inner_iterations = 0;      // ILQG iterations over every inner solve
-  bool converged = false;        // violation within the tolerance
+  bool converged = false;        // violation within the tolerance and the last inner solve converged
 };
 
 // Minimises problem.cost subject to the rows by the outer loop above, each inner solve
@@ -175,8 +175,14 @@ AugmentedLagrangianResult<NX, NU> solve_augmented_lagrangian(
     out.violation = priced.violation(out.solve.plan.states);
     priced.update_multipliers(out.solve.plan.states);
     if (out.violation <= options.violation_tolerance) {
-      out.converged = true;
-      break;
+      // Feasible is not optimal: an inner solve stopped by its iteration cap goes on
+      // from its plan in the next outer iteration (a plan started feasible would
+      // otherwise end wherever the cap left it).
+      if (is_converged(out.solve.termination)) {
+        out.converged = true;
+        break;
+      }
+      continue;
     }
     if (out.violation > options.violation_progress * last_violation) {
       priced.set_penalty(std::min(options.rho_max, priced.penalty() * options.rho_factor));

@@ -287,5 +287,34 @@ TEST(DoubleIntegrator, AugmentedLagrangianReachesTheConstrainedQpOptimum) {
   EXPECT_NEAR(al.base_cost, cost.total(al.solve.plan.states, al.solve.plan.controls), 1e-12);
 }
 
+// Feasible is not optimal. A row that holds everywhere (position_10 >= -100, the
+// optimum's positions are O(1)) from a start that satisfies it, and inner solves capped
+// at one Levenberg-Marquardt step with mu = 0.01: each step leaves the forces off by
+// about mu / (Q_uu + mu), some 1e-2 of the way (Q_uu is O(1) here). The first outer
+// iteration is then feasible but not optimal; the loop must go on from its plan until an
+// inner solve converges, and end at the Riccati optimum. Stopping at the first feasible
+// plan (the bug this catches) reports converged with the forces 1e-4 or more off.
+TEST(DoubleIntegrator, AugmentedLagrangianGoesOnUntilTheInnerSolveConverges) {
+  DoubleIntegrator plant;
+  const LqCost cost;
+  const Problem<2, 1> p = problem(cost);
+  LinearStateRow<2> row;
+  row.a = State(1.0, 0.0);
+  row.b = -100.0;
+  row.knot = 10;
+  AugmentedLagrangianOptions options;
+  options.ilqg = tight();
+  options.ilqg.max_iterations = 1;
+  options.ilqg.mu_initial = 1e-2;
+  options.max_outer_iterations = 40;
+  const AugmentedLagrangianResult<2, 1> al =
+      solve_augmented_lagrangian(plant, p, {row}, std::vector<Control>(kSteps, Control::Zero()), options);
+  EXPECT_TRUE(al.converged);
+  EXPECT_GT(al.outer_iterations, 1);
+  EXPECT_EQ(al.violation, 0.0);
+  EXPECT_EQ(al.multipliers[0], 0.0);
+  expect_lqr_optimum(al.solve, cost, p);
+}
+
 }  // namespace
 }  // namespace has::engine
