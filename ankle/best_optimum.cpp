@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <algorithm>
 #include <cstdio>
+#include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -23,14 +25,19 @@ struct Start {
   std::vector<State> states;  // non-empty: a state guess, solved feasibility-driven first
 };
 
+struct SmoothStage {
+  double width = 0.0;
+  double cost = INFINITY;  // under its own smooth law
+  std::vector<Control> controls;
+};
+
 struct Solved {
   IlqgResult result;
   int iterations = 0;
-  // The continuation's last smooth stage, before the requested law's solve: under the
-  // hard law its schedule can lie in a better basin than the hard solve ends in.
-  std::vector<Control> smooth_controls;
-  double smooth_cost = INFINITY;
-  double smooth_width = 0.0;
+  // Smooth stages of the continuation kept for the polish (EscapeOptions::
+  // polished_stage_widths): under the hard law their schedules can lie in a better
+  // basin than the hard solve ends in.
+  std::vector<SmoothStage> smooth_stages;
 };
 
 bool stopped(const IlqgResult& r) {
@@ -49,6 +56,11 @@ bool beats(const IlqgResult& r, std::size_t index, const IlqgResult& best, std::
   return r.cost < best.cost || (r.cost == best.cost && index < best_index);
 }
 
+bool kept_for_polish(const EscapeOptions& options, double width) {
+  const std::vector<double>& kept = options.polished_stage_widths;
+  return std::find(kept.begin(), kept.end(), width) != kept.end();
+}
+
 // One start: continuation through the smooth widths, then the requested law.
 Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalControlProblem& problem,
                                SlackLaw law, double width, const EscapeOptions& options,
@@ -60,6 +72,7 @@ Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalCont
   stage_options.cost_tolerance = options.stage_cost_tolerance;
   stage_options.max_iterations = options.stage_max_iterations;
   bool guess = !start.states.empty();
+  SmoothStage last;
   for (double w : start.continuation ? options.continuation_widths : std::vector<double>{}) {
     if (law == SlackLaw::kSmooth && w <= width) break;
     dynamics->set_slack(SlackLaw::kSmooth, w);
@@ -72,12 +85,11 @@ Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalCont
       return solved;
     }
     controls = std::move(stage.plan.controls);
-    if (usable(stage)) {
-      solved.smooth_controls = controls;
-      solved.smooth_cost = stage.cost;
-      solved.smooth_width = w;
-    }
+    if (usable(stage)) last = {w, stage.cost, controls};
+    if (usable(stage) && kept_for_polish(options, w)) solved.smooth_stages.push_back(last);
   }
+  // The last stage stands for the narrowest width when the law's own width cut the chain.
+  if (std::isfinite(last.cost) && !kept_for_polish(options, last.width)) solved.smooth_stages.push_back(last);
   dynamics->set_slack(law, width);
   solved.result = guess ? solve_fddp(*dynamics, problem, start.states, controls, ilqg)
                         : solve_ilqg(*dynamics, problem, controls, ilqg);
@@ -166,10 +178,10 @@ class Outcome {
     if (r.termination == IlqgTermination::kCancelled) return;
     result_.starts.push_back({label, r.cost, solved.iterations, r.termination});
     if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls});
-    if (!solved.smooth_controls.empty()) {
-      char stage[48];
-      std::snprintf(stage, sizeof stage, " (smooth %g)", solved.smooth_width);
-      smooth_candidates_.push_back({index, label + stage, solved.smooth_cost, std::move(solved.smooth_controls)});
+    for (SmoothStage& stage : solved.smooth_stages) {
+      char suffix[48];
+      std::snprintf(suffix, sizeof suffix, " (smooth %g)", stage.width);
+      smooth_candidates_[stage.width].push_back({index, label + suffix, stage.cost, std::move(stage.controls)});
     }
     if (have_best_ && !beats(r, index, result_.best, best_index_)) return;
     // A tie taken for the listed order keeps the result independent of which thread
@@ -192,7 +204,9 @@ class Outcome {
   std::vector<Candidate> cheapest(std::size_t count, std::size_t smooth_count) {
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<Candidate> chosen = take_cheapest(&candidates_, count);
-    for (Candidate& c : take_cheapest(&smooth_candidates_, smooth_count)) chosen.push_back(std::move(c));
+    for (auto& [width, stages] : smooth_candidates_) {
+      for (Candidate& c : take_cheapest(&stages, smooth_count)) chosen.push_back(std::move(c));
+    }
     return chosen;
   }
 
@@ -214,7 +228,8 @@ class Outcome {
   PlanResult result_;
   bool have_best_ = false;
   std::size_t best_index_ = 0;
-  std::vector<Candidate> candidates_, smooth_candidates_;
+  std::vector<Candidate> candidates_;
+  std::map<double, std::vector<Candidate>, std::greater<double>> smooth_candidates_;  // by width, widest first
 
   static std::vector<Candidate> take_cheapest(std::vector<Candidate>* from, std::size_t count) {
     std::sort(from->begin(), from->end(), [](const Candidate& a, const Candidate& b) {

@@ -57,10 +57,12 @@ struct EscapeOptions {
   // by the back-end from the polish's controls (for its gains); kept only when cheaper.
   SchedulePolishOptions mode_polish;
   int polished_starts = 3;
-  // ... and the cheapest distinct last smooth stages of the continuation, polished from
-  // their hard-law rollout (the certificate's smooth stages polished reach optima the
-  // hard-law solves miss).
+  // ... and, for each width here and for the last stage, the cheapest distinct smooth
+  // stages of the continuation at that width, polished from their hard-law rollout (the
+  // certificate's smooth stages polished reach optima the hard-law solves miss; its
+  // stages end at 0.005, whose basins the narrower widths can leave).
   int polished_smooth_stages = 3;
+  std::vector<double> polished_stage_widths = {0.005};
   // Polishes per candidate: after the first, the finishing solve's plan is polished
   // again while that lowers the cost.
   int polish_rounds = 3;
@@ -68,6 +70,12 @@ struct EscapeOptions {
   // best plan found so far is returned with PlanResult::budget_exhausted set.
   double budget_ms = 0.0;
 };
+
+// The most mode polishes a hard-law plan runs: the cheapest plans, and the cheapest
+// smooth stages at each width of polished_stage_widths and at the last stage.
+inline int max_polishes(const EscapeOptions& o) {
+  return o.polished_starts + o.polished_smooth_stages * (static_cast<int>(o.polished_stage_widths.size()) + 1);
+}
 
 using engine::StartReport;
 using PlanResult = engine::PlanResult<kStateDim, kControlDim>;

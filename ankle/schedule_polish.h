@@ -45,10 +45,16 @@ struct SchedulePolishOptions {
   double pressed = 1e-10;    // a row is pressed when its multiplier exceeds this
   engine::AugmentedLagrangianOptions solve = default_solve();  // violation_tolerance: see margin
 
+  // A fixed-mode optimum often holds the motor on its bound and a string on its edge,
+  // where ILQG needs hundreds of iterations: with 100, random-2011-043 and -092 ended
+  // 0.2 % and 1 % above the certificate (docs/optimality.md). A first penalty of 1e5
+  // (rows in string-length units, margins O(0.1)) keeps the first inner solve near
+  // the schedule: 1e3 let it leave by 0.08 and spend the outer loop coming back.
   static engine::AugmentedLagrangianOptions default_solve() {
     engine::AugmentedLagrangianOptions o;
+    o.rho_initial = 1e5;
     o.ilqg.cost_tolerance = 1e-10;
-    o.ilqg.max_iterations = 100;
+    o.ilqg.max_iterations = 400;
     return o;
   }
 };

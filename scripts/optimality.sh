@@ -4,6 +4,7 @@
 # scenarios, one process per core (IPOPT solves take turns inside a process), then the
 # summary of all parts.
 #   bash scripts/optimality.sh [COUNT [OUT [REFERENCE]]]   default: 200 scenarios into out/optimality
+# SCENARIOS="0 4 95 ..." runs those scenario indices only (one part each; COUNT is ignored).
 # With REFERENCE (an earlier run's OUT folder, or one results.csv such as
 # docs/bench/optimality/results.csv, the last full run's) the plans only are run, each
 # against the best cost recorded there: a search change checked without the
@@ -26,11 +27,18 @@ cmake --build build -j2 --target optimality_suite
 # Parts of ten scenarios, $jobs at a time: a part ends when its scenarios do, so one
 # slow scenario holds up one part, not half of the suite.
 per=10
-parts_n=$(( (count + per - 1) / per ))
-echo "optimality: $count scenarios in $parts_n parts, $jobs at a time, into $out (load: $(cut -d' ' -f1-3 /proc/loadavg))"
+if [[ -n "${SCENARIOS:-}" ]]; then
+  read -r -a part_ids <<<"$SCENARIOS"
+  per=1
+  count=$(( $(printf '%s\n' "${part_ids[@]}" | sort -n | tail -1) + 1 ))
+else
+  part_ids=()
+  for ((j = 0; j < (count + per - 1) / per; ++j)); do part_ids+=("$j"); done
+fi
+echo "optimality: ${#part_ids[@]} parts of up to $per scenarios, $jobs at a time, into $out (load: $(cut -d' ' -f1-3 /proc/loadavg))"
 mkdir -p "$out"
 parts=()
-for ((j = 0; j < parts_n; ++j)); do parts+=("$out/part$j/results.csv"); done
+for j in "${part_ids[@]}"; do parts+=("$out/part$j/results.csv"); done
 run_part() {  # PART [--reference FILE...]
   local j=$1 first=$(($1 * per))
   local n=$(( count - first < per ? count - first : per ))
@@ -39,7 +47,7 @@ run_part() {  # PART [--reference FILE...]
 }
 export -f run_part
 export count per out
-seq 0 $((parts_n - 1)) | xargs -P "$jobs" -I{} bash -c 'run_part "$@"' _ {} "${reference[@]}" ||
+printf '%s\n' "${part_ids[@]}" | xargs -P "$jobs" -I{} bash -c 'run_part "$@"' _ {} "${reference[@]}" ||
   { echo "optimality: a part failed; no table written" >&2; exit 1; }
 build/bench/optimality_suite --out "$out" --summarise "${parts[@]}"
 echo "optimality: load at the end $(cut -d' ' -f1-3 /proc/loadavg); table in $out/optimality.md"

@@ -68,9 +68,8 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
   // The zero start, the co-contraction start (valves enabled), two random starts, the
   // straight line and the two siblings, in that order, and for the hybrid the two
   // single sets' whole plans; under the hard law then the mode polishes of the
-  // cheapest distinct ones and of their last smooth stages (ankle/schedule_polish.h,
-  // one to EscapeOptions' polished_starts + polished_smooth_stages of them), never
-  // under the smooth.
+  // cheapest distinct ones and of their smooth stages (ankle/schedule_polish.h, one
+  // to max_polishes(EscapeOptions) of them), never under the smooth.
   const bool hard = law == SlackLaw::kHard;
   const bool hybrid = set == ActuatorSet::kHybrid;
   const std::size_t listed = (control_enabled(set, kValve1) ? 7u : 6u) + (hybrid ? 2u : 0u);
@@ -85,7 +84,7 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
   const std::size_t polishes = best.starts.size() - listed;
   if (hard) {
     EXPECT_GE(polishes, 1u);
-    EXPECT_LE(polishes, static_cast<std::size_t>(EscapeOptions{}.polished_starts + EscapeOptions{}.polished_smooth_stages));
+    EXPECT_LE(polishes, static_cast<std::size_t>(max_polishes(EscapeOptions{})));
     for (std::size_t k = listed; k < best.starts.size(); ++k) {
       EXPECT_EQ(best.starts[k].label.rfind("mode polish of ", 0), 0u) << best.starts[k].label;
     }

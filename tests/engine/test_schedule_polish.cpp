@@ -231,11 +231,11 @@ TEST(SchedulePolish, IsPlanBestsLastStageUnderTheHardLaw) {
   });
   const long count = std::distance(polished, r.starts.end());
   EXPECT_GE(count, 1);
-  EXPECT_LE(count, options.polished_starts + options.polished_smooth_stages);
+  EXPECT_LE(count, max_polishes(options));
   std::set<std::string> sources;
   for (auto it = polished; it != r.starts.end(); ++it) {
     EXPECT_EQ(it->label.rfind("mode polish of ", 0), 0u) << "the polishes come last: " << it->label;
-    // "<start>" (its plan under the hard law) or "<start> (smooth W)" (its last smooth stage)
+    // "<start>" (its plan under the hard law) or "<start> (smooth W)" (its stage at width W)
     const std::string polished_plan = it->label.substr(std::string("mode polish of ").size());
     EXPECT_TRUE(sources.insert(polished_plan).second) << "polished twice: " << polished_plan;
     const std::string source = polished_plan.substr(0, polished_plan.find(" (smooth "));
@@ -245,6 +245,12 @@ TEST(SchedulePolish, IsPlanBestsLastStageUnderTheHardLaw) {
   EXPECT_TRUE(std::any_of(polished, r.starts.end(), [&](const StartReport& s) {
     return s.label == r.best_start && s.cost == r.best.cost;
   }));
+  // The stages at each polished width and at the last one (0.0005) are candidates.
+  for (const std::string width : {" (smooth 0.005)", " (smooth 0.0005)"}) {
+    EXPECT_TRUE(std::any_of(polished, r.starts.end(), [&](const StartReport& s) {
+      return s.label.size() > width.size() && s.label.compare(s.label.size() - width.size(), width.size(), width) == 0;
+    })) << "no stage polished at" << width;
+  }
   EXPECT_LE(r.best.cost, 0.0259777 * 1.001);
   AnalyticDynamics fresh = test::analytic_dynamics(SlackLaw::kHard, 0.01);
   const std::vector<State> replay = rollout(fresh, problem.x0, r.best.plan.controls);
