@@ -46,13 +46,11 @@ struct SchedulePolishOptions {
   engine::AugmentedLagrangianOptions solve = default_solve();  // violation_tolerance: see margin
 
   // A fixed-mode optimum often holds the motor on its bound and a string on its edge,
-  // where ILQG needs hundreds of iterations: with 100, random-2011-043 and -092 ended
-  // 0.2 % and 1 % above the certificate (docs/optimality.md). A first penalty of 1e5
-  // (rows in string-length units, margins O(0.1)) keeps the first inner solve near
-  // the schedule: 1e3 let it leave by 0.08 and spend the outer loop coming back.
+  // where ILQG needs hundreds of iterations: with 100, random-2011-043 ended 0.2 %
+  // above the certificate (docs/optimality.md). A first penalty of 1e5 reached it too,
+  // but made -093's plan 20 times slower.
   static engine::AugmentedLagrangianOptions default_solve() {
     engine::AugmentedLagrangianOptions o;
-    o.rho_initial = 1e5;
     o.ilqg.cost_tolerance = 1e-10;
     o.ilqg.max_iterations = 400;
     return o;

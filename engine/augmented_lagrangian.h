@@ -133,6 +133,9 @@ struct AugmentedLagrangianOptions {
   // rho rises when an outer iteration did not cut the violation by this factor.
   double violation_progress = 0.25;
   int max_outer_iterations = 12;
+  // A feasible iterate whose inner solve hit its cap is solved on while its base cost
+  // falls by more than this (relative) from the last such iterate.
+  double feasible_gain = 1e-4;
   IlqgOptions ilqg;  // each inner solve
 };
 
@@ -162,6 +165,7 @@ AugmentedLagrangianResult<NX, NU> solve_augmented_lagrangian(
   AugmentedLagrangianResult<NX, NU> out;
   std::vector<typename Dims<NX, NU>::Control> controls = initial_controls;
   double last_violation = INFINITY;
+  double last_feasible = INFINITY;  // base cost of the last feasible, capped iterate
   for (int outer = 0; outer < options.max_outer_iterations; ++outer) {
     out.solve = solve_ilqg(plant, inner, controls, options.ilqg);
     ++out.outer_iterations;
@@ -182,6 +186,11 @@ AugmentedLagrangianResult<NX, NU> solve_augmented_lagrangian(
         out.converged = true;
         break;
       }
+      // ... but only while that pays: a feasible iterate that gains less than
+      // feasible_gain on the last one ends the loop (unconverged).
+      const double base = problem.cost->total(out.solve.plan.states, out.solve.plan.controls);
+      if (last_feasible - base <= options.feasible_gain * std::abs(base)) break;
+      last_feasible = base;
       continue;
     }
     if (out.violation > options.violation_progress * last_violation) {

@@ -307,6 +307,7 @@ TEST(DoubleIntegrator, AugmentedLagrangianGoesOnUntilTheInnerSolveConverges) {
   options.ilqg.max_iterations = 1;
   options.ilqg.mu_initial = 1e-2;
   options.max_outer_iterations = 40;
+  options.feasible_gain = 0.0;  // go on while anything is gained
   const AugmentedLagrangianResult<2, 1> al =
       solve_augmented_lagrangian(plant, p, {row}, std::vector<Control>(kSteps, Control::Zero()), options);
   EXPECT_TRUE(al.converged);
@@ -314,6 +315,15 @@ TEST(DoubleIntegrator, AugmentedLagrangianGoesOnUntilTheInnerSolveConverges) {
   EXPECT_EQ(al.violation, 0.0);
   EXPECT_EQ(al.multipliers[0], 0.0);
   expect_lqr_optimum(al.solve, cost, p);
+
+  // A feasible_gain no step can meet (the whole cost) ends the loop at the second
+  // capped feasible iterate, unconverged: the continuation is bounded by what it gains.
+  options.feasible_gain = 1.0;
+  const AugmentedLagrangianResult<2, 1> bounded =
+      solve_augmented_lagrangian(plant, p, {row}, std::vector<Control>(kSteps, Control::Zero()), options);
+  EXPECT_FALSE(bounded.converged);
+  EXPECT_EQ(bounded.outer_iterations, 2);
+  EXPECT_GT(bounded.base_cost, al.base_cost);  // stopped short of the optimum, as asked
 }
 
 }  // namespace
