@@ -45,10 +45,14 @@ struct SchedulePolishOptions {
   double pressed = 1e-10;    // a row is pressed when its multiplier exceeds this
   engine::AugmentedLagrangianOptions solve = default_solve();  // violation_tolerance: see margin
 
+  // A fixed-mode optimum often holds the motor on its bound and a string on its edge,
+  // where ILQG needs hundreds of iterations: with 100, random-2011-043 ended 0.2 %
+  // above the certificate (docs/optimality.md). A first penalty of 1e5 reached it too,
+  // but made -093's plan 20 times slower.
   static engine::AugmentedLagrangianOptions default_solve() {
     engine::AugmentedLagrangianOptions o;
     o.ilqg.cost_tolerance = 1e-10;
-    o.ilqg.max_iterations = 100;
+    o.ilqg.max_iterations = 400;
     return o;
   }
 };

@@ -5,7 +5,7 @@
 // which is C1 with psi' = -max(0, lambda - rho c) and psi'' = rho where the row is
 // pressed (lambda - rho c > 0), zero elsewhere. ILQG minimises the priced problem; the
 // outer loop updates lambda <- max(0, lambda - rho c) and raises rho while the largest
-// violation does not shrink, until it is below a tolerance.
+// violation does not shrink, until it is below a tolerance and the inner solve converged.
 //
 // Why linear rows only: that is what a plant held in one mode per knot needs (a
 // string margin of the ankle is linear in the state), and their psi'' is exact
@@ -133,6 +133,9 @@ struct AugmentedLagrangianOptions {
   // rho rises when an outer iteration did not cut the violation by this factor.
   double violation_progress = 0.25;
   int max_outer_iterations = 12;
+  // A feasible iterate whose inner solve hit its cap is solved on while its base cost
+  // falls by more than this (relative) from the last such iterate.
+  double feasible_gain = 1e-4;
   IlqgOptions ilqg;  // each inner solve
 };
 
@@ -145,7 +148,7 @@ struct AugmentedLagrangianResult {
   std::vector<LinearStateRow<NX>> rows;
   int outer_iterations = 0;
   int inner_iterations = 0;      // ILQG iterations over every inner solve
-  bool converged = false;        // violation within the tolerance
+  bool converged = false;        // violation within the tolerance and the last inner solve converged
 };
 
 // Minimises problem.cost subject to the rows by the outer loop above, each inner solve
@@ -162,6 +165,7 @@ AugmentedLagrangianResult<NX, NU> solve_augmented_lagrangian(
   AugmentedLagrangianResult<NX, NU> out;
   std::vector<typename Dims<NX, NU>::Control> controls = initial_controls;
   double last_violation = INFINITY;
+  double last_feasible = INFINITY;  // base cost of the last feasible, capped iterate
   for (int outer = 0; outer < options.max_outer_iterations; ++outer) {
     out.solve = solve_ilqg(plant, inner, controls, options.ilqg);
     ++out.outer_iterations;
@@ -175,8 +179,19 @@ AugmentedLagrangianResult<NX, NU> solve_augmented_lagrangian(
     out.violation = priced.violation(out.solve.plan.states);
     priced.update_multipliers(out.solve.plan.states);
     if (out.violation <= options.violation_tolerance) {
-      out.converged = true;
-      break;
+      // Feasible is not optimal: an inner solve stopped by its iteration cap goes on
+      // from its plan in the next outer iteration (a plan started feasible would
+      // otherwise end wherever the cap left it).
+      if (is_converged(out.solve.termination)) {
+        out.converged = true;
+        break;
+      }
+      // ... but only while that pays: a feasible iterate that gains less than
+      // feasible_gain on the last one ends the loop (unconverged).
+      const double base = problem.cost->total(out.solve.plan.states, out.solve.plan.controls);
+      if (last_feasible - base <= options.feasible_gain * std::abs(base)) break;
+      last_feasible = base;
+      continue;
     }
     if (out.violation > options.violation_progress * last_violation) {
       priced.set_penalty(std::min(options.rho_max, priced.penalty() * options.rho_factor));
