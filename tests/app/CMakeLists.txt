@@ -12,7 +12,11 @@ has_add_test(test_app
   test_studio_command.cpp
   test_tracking_figure.cpp
   test_tracking_plan.cpp
-  test_tracking_study.cpp)
+  test_tracking_study.cpp
+  # Suites whose cases share one plan or study per process (test_plan_files.cpp,
+  # test_tracking_study.cpp).
+  ONE_PROCESS_SUITES PlanTrajectoryCsv PlanSummaryJson PlanSpectraCsv WritePlanFiles
+                     TrackingStudyTest)
 target_link_libraries(test_app PRIVATE has_app nlohmann_json::nlohmann_json)
 # has_add_test's HAS_TEST_DATA_DIR is the calling folder's data/ (tests/app/data);
 # the shared scenario files are in tests/data.

@@ -48,13 +48,24 @@ struct Planned {
   std::string summary;
 };
 
-// Planned once for every test of this file (about 0.1 s).
+// The files' contract holds for any plan of several starts, so the search is the
+// default's without its most expensive parts (the single sets' whole plans and the
+// mode polishes: most of a minute under ASan). Planned once per process; the suites
+// of this file run in one process (tests/app/CMakeLists.txt).
+EscapeOptions several_starts_without_polish() {
+  EscapeOptions e;
+  e.cross_warm_starts = false;
+  e.polished_starts = 0;
+  e.polished_smooth_stages = 0;
+  return e;
+}
+
 const Planned& planned() {
   static const Planned p = [] {
     Planned q;
     const Scenario s = awkward_case1();
     q.model = load_scenario_model(s);
-    q.outcome = run_plan(s, q.model.get());
+    q.outcome = run_plan(s, q.model.get(), several_starts_without_polish());
     q.csv = plan_trajectory_csv(q.outcome);
     q.summary = plan_summary_json(q.outcome);
     return q;

@@ -11,19 +11,35 @@
 namespace has {
 namespace {
 
+OptimalControlProblem case_one_problem() {
+  OptimalControlProblem p;
+  p.x0 = State(-0.7, 0.0, 0.0, 0.0, 0.0);
+  p.cost.Wx = State(100, 20, 0, 0, 0);
+  p.cost.Wu = Control(0.1, 0.1, 1e-4);
+  return p;
+}
+
+AnalyticDynamics case_one_planner(const mjModel* m) {
+  return AnalyticDynamics(read_plant_parameters(m), DiscreteScheme::kMujocoEuler, 0.01);
+}
+
+// The whole default search, made once per process: the ClosedLoop suite runs in one
+// (tests/sim/CMakeLists.txt), and every CaseOne starts from this plan.
+const Trajectory& case_one_plan() {
+  static const Trajectory plan = [] {
+    const ModelPtr model = load_ankle_model(default_model_path());
+    return plan_best(case_one_planner(model.get()), case_one_problem(), SlackLaw::kHard, 0.01).best.plan;
+  }();
+  return plan;
+}
+
 // The paper's Case 1 with the hybrid, planned on the MuJoCo scheme so that the
 // undisturbed simulation replays the plan exactly.
 struct CaseOne {
   ModelPtr model = load_ankle_model(default_model_path());
-  AnalyticDynamics planner{read_plant_parameters(model.get()), DiscreteScheme::kMujocoEuler, 0.01};
-  OptimalControlProblem problem = [] {
-    OptimalControlProblem p;
-    p.x0 = State(-0.7, 0.0, 0.0, 0.0, 0.0);
-    p.cost.Wx = State(100, 20, 0, 0, 0);
-    p.cost.Wu = Control(0.1, 0.1, 1e-4);
-    return p;
-  }();
-  Trajectory plan = plan_best(planner, problem, SlackLaw::kHard, 0.01).best.plan;
+  AnalyticDynamics planner = case_one_planner(model.get());
+  OptimalControlProblem problem = case_one_problem();
+  Trajectory plan = case_one_plan();
 
   ClosedLoopResult run(RunMode mode, const Disturbance& disturbance, double duration = 1.5) {
     ClosedLoopSettings settings;
