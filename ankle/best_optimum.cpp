@@ -413,9 +413,38 @@ void run_cross_starts(const DynamicsModel& dynamics, SlackLaw law, double width,
   group.wait();
 }
 
+// Under a smooth law: the best plan solved on from its controls
+// (EscapeOptions::smooth_finish_iterations), reported as "finish of <start>" and kept
+// only when cheaper.
+void finish_smooth(const DynamicsModel& dynamics, const OptimalControlProblem& problem, SlackLaw law,
+                   double width, const EscapeOptions& options, const PlanHooks& hooks,
+                   Clock::time_point start, PlanResult* result) {
+  if (options.smooth_finish_iterations <= 0 || result->cancelled || result->budget_exhausted ||
+      !usable(result->best)) {
+    return;
+  }
+  const std::string label = "finish of " + result->best_start;
+  std::unique_ptr<DynamicsModel> copy = dynamics.clone_model();
+  copy->set_slack(law, width);
+  IlqgOptions ilqg = with_hooks(options, hooks, start, label);
+  ilqg.max_iterations = options.smooth_finish_iterations;
+  ilqg.cost_test_needs_full_step_model = true;
+  IlqgResult r = solve_ilqg(*copy, problem, result->best.plan.controls, ilqg);
+  result->total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  result->cancelled |= r.termination == IlqgTermination::kCancelled;
+  result->budget_exhausted |= r.termination == IlqgTermination::kTimeBudget;
+  if (r.termination == IlqgTermination::kCancelled) return;
+  result->starts.push_back({label, r.cost, r.iterations, r.termination});
+  if (!usable(r) || !(r.cost < result->best.cost)) return;
+  result->best = std::move(r);
+  result->best_start = label;
+  if (hooks.on_improvement) hooks.on_improvement(*result);
+}
+
 // The set's result, its starts in their listed order whatever order they finished
-// in, and under the hard law its cheapest candidates polished.
-PlanResult finish_set(const DynamicsModel& dynamics, SlackLaw law, const EscapeOptions& options,
+// in, and under the hard law its cheapest candidates polished (under a smooth law its
+// best finished).
+PlanResult finish_set(const DynamicsModel& dynamics, SlackLaw law, double width, const EscapeOptions& options,
                       const PlanHooks& hooks, ThreadPool& pool, Clock::time_point start,
                       const std::vector<std::string>& listed, SetSearch& set) {
   const std::vector<Candidate> candidates =
@@ -432,6 +461,7 @@ PlanResult finish_set(const DynamicsModel& dynamics, SlackLaw law, const EscapeO
     polish_cheapest(dynamics, set.problem, candidates, options, hooks, pool, start, &result);
     result.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   }
+  if (law != SlackLaw::kHard) finish_smooth(dynamics, set.problem, law, width, options, hooks, start, &result);
   return result;
 }
 
@@ -478,7 +508,7 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
   std::vector<PlanResult> singles;
   if (whole_plans) {
     for (std::size_t i = 1; i < sets.size(); ++i) {
-      singles.push_back(finish_set(dynamics, law, options, quiet, pool, start, listed_labels(sets[i], false), sets[i]));
+      singles.push_back(finish_set(dynamics, law, width, options, quiet, pool, start, listed_labels(sets[i], false), sets[i]));
     }
     TaskGroup group(pool);
     for (std::size_t s = 0; s < singles.size(); ++s) {
@@ -493,7 +523,7 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
     }
     group.wait();
   }
-  PlanResult result = finish_set(dynamics, law, options, hooks, pool, start, listed_labels(sets[0], whole_plans), sets[0]);
+  PlanResult result = finish_set(dynamics, law, width, options, hooks, pool, start, listed_labels(sets[0], whole_plans), sets[0]);
   for (const PlanResult& single : singles) {
     result.cancelled |= single.cancelled;
     result.budget_exhausted |= single.budget_exhausted;

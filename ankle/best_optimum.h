@@ -66,6 +66,12 @@ struct EscapeOptions {
   // Polishes per candidate: after the first, the finishing solve's plan is polished
   // again while that lowers the cost.
   int polish_rounds = 3;
+  // Under a smooth law, where no mode polish follows, the best plan is solved on from
+  // its controls for at most this many iterations (0: not), with the cost test that
+  // also needs the full step's model to see convergence
+  // (IlqgOptions::cost_test_needs_full_step_model): on narrow widths ILQG converges
+  // slowly, and its plain cost test stops on steps the line search cut short.
+  int smooth_finish_iterations = 2000;
   // Wall-clock budget of the whole plan in ms (0: none). When it ends the search, the
   // best plan found so far is returned with PlanResult::budget_exhausted set.
   double budget_ms = 0.0;

@@ -22,6 +22,10 @@ namespace has::engine {
 struct IlqgOptions {
   int max_iterations = 300;
   double cost_tolerance = 1e-9;      // stop when the relative cost decrease is below this
+  // ... and, when set, only if the quadratic model's full step also promises less than
+  // cost_tolerance: a step the line search cut to alpha = 2^-10 gains little without
+  // the plan being converged (seen on the smooth law's narrow widths, docs/optimality.md).
+  bool cost_test_needs_full_step_model = false;
   double gradient_tolerance = 1e-7;  // stop when the feedforward step (relative to u) is below this
   double mu_initial = 1e-6;
   double mu_min = 1e-8;

@@ -73,6 +73,7 @@ class IlqgSolver {
   void forward_pass(double alpha, std::vector<State>* states, std::vector<Control>* controls);
   double predicted_decrease(const ExpectedDecrease& expected, double alpha) const;
   bool acceptable(double decrease, double predicted) const;
+  bool model_sees_convergence(const ExpectedDecrease& expected) const;
   void close_gaps();
   double feedforward_size() const;
   void increase_mu();
@@ -266,6 +267,14 @@ bool IlqgSolver<NX, NU>::line_search(const ExpectedDecrease& expected, double* n
   return accepted;
 }
 
+// The cost test's second half (IlqgOptions::cost_test_needs_full_step_model): the
+// full step's predicted decrease, relative to the cost, is below the tolerance too.
+template <int NX, int NU>
+bool IlqgSolver<NX, NU>::model_sees_convergence(const ExpectedDecrease& expected) const {
+  if (!options_.cost_test_needs_full_step_model) return true;
+  return predicted_decrease(expected, 1.0) < options_.cost_tolerance * std::abs(result_.cost);
+}
+
 // Tassa's measure of the step's size: the largest feedforward relative to the control.
 template <int NX, int NU>
 double IlqgSolver<NX, NU>::feedforward_size() const {
@@ -407,7 +416,10 @@ IlqgResult<NX, NU> IlqgSolver<NX, NU>::solve(const std::vector<Control>& initial
       else for (int k = 1; k <= n_; ++k) gaps_[k] = trial_next_[k] - plan.states[k];
       continue;
     }
-    if (relative < options_.cost_tolerance) { reason = IlqgTermination::kCostConverged; break; }
+    if (relative < options_.cost_tolerance && model_sees_convergence(expected)) {
+      reason = IlqgTermination::kCostConverged;
+      break;
+    }
   }
   if (!feasible_) {
     close_gaps();

@@ -18,6 +18,7 @@
 #include <tuple>
 
 #include "app/certify_problem.h"
+#include "scenario/random_scenario.h"
 #include "scenario/scenario.h"
 
 namespace has {
@@ -75,6 +76,32 @@ std::string run_name(const ::testing::TestParamInfo<PaperRun>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperRuns, PlanOptimality, ::testing::ValuesIn(kMet), run_name);
+
+// Two smooth-law scenarios of the random suite (pneumatic only, seed 2011) where every
+// start's ILQG stopped 0.5 % above the certificate: on -022 at its iteration cap, on
+// -118 by its cost test, after a step the line search had cut to alpha = 2^-10
+// (docs/optimality.md). The smooth finish (EscapeOptions::smooth_finish_iterations)
+// must close both. Catches a plan without the finish, and a finish whose cost test
+// still stops on a short step.
+class SmoothFinish : public ::testing::TestWithParam<int> {};
+
+TEST_P(SmoothFinish, BringsThePlanWithinATenthOfAPercentOfTheCertificate) {
+  const Scenario s = random_scenario(2011, GetParam());
+  ASSERT_EQ(s.slack, SlackLaw::kSmooth);
+  const ModelPtr m = load_scenario_model(s);
+  const CertifyOutcome o = run_certify(s, m.get(), {}, CertifyOptions{});
+  const double plan = o.certificate.ilqg_cost, certified = o.certificate.best_cost;
+  std::printf("%s: plan %.8g (%s)  certificate %.8g (%s)\n", s.name.c_str(), plan, o.plan.result.best_start.c_str(),
+              certified, o.certificate.best_start.c_str());
+  ASSERT_TRUE(std::isfinite(plan) && std::isfinite(certified));
+  EXPECT_LE(plan, (1.0 + kTarget) * certified) << "the certificate found a cheaper plan";
+  EXPECT_TRUE(o.plan.result.best_start.starts_with("finish of ")) << o.plan.result.best_start;
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomSuite, SmoothFinish, ::testing::Values(22, 118),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return "random_2011_" + std::to_string(info.param);
+                         });
 
 }  // namespace
 }  // namespace has

@@ -69,7 +69,8 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
   // straight line and the two siblings, in that order, and for the hybrid the two
   // single sets' whole plans; under the hard law then the mode polishes of the
   // cheapest distinct ones and of their smooth stages (ankle/schedule_polish.h, one
-  // to max_polishes(EscapeOptions) of them), never under the smooth.
+  // to max_polishes(EscapeOptions) of them), never under the smooth; under the smooth
+  // law the one finish of the best listed start.
   const bool hard = law == SlackLaw::kHard;
   const bool hybrid = set == ActuatorSet::kHybrid;
   const std::size_t listed = (control_enabled(set, kValve1) ? 7u : 6u) + (hybrid ? 2u : 0u);
@@ -89,7 +90,12 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
       EXPECT_EQ(best.starts[k].label.rfind("mode polish of ", 0), 0u) << best.starts[k].label;
     }
   } else {
-    EXPECT_EQ(polishes, 0u);
+    ASSERT_EQ(polishes, 1u);
+    const std::string& finish = best.starts[listed].label;
+    ASSERT_EQ(finish.rfind("finish of ", 0), 0u) << finish;
+    const std::string of = finish.substr(std::string("finish of ").size());
+    EXPECT_TRUE(std::any_of(best.starts.begin(), best.starts.begin() + listed,
+                            [&](const StartReport& r) { return r.label == of; })) << finish;
   }
 
   // Replayed through a fresh model with the requested law, the plan costs what it says
