@@ -168,7 +168,12 @@ Row certified(const has::Scenario& scenario, const mjModel* m) {
 // The best cost recorded for each scenario in earlier results: min(plan, certificate).
 std::map<std::string, double> recorded_best(const std::vector<std::string>& files) {
   std::map<std::string, double> best;
-  for (const Row& r : read_rows(files)) best[r.scenario.name] = std::min(r.plan_cost, r.certify_cost);
+  for (const Row& r : read_rows(files)) {
+    // A scenario in several files (runs at different commits) keeps its cheapest.
+    const double cost = std::min(r.plan_cost, r.certify_cost);
+    const auto [it, added] = best.emplace(r.scenario.name, cost);
+    if (!added) it->second = std::min(it->second, cost);
+  }
   return best;
 }
 

@@ -3,12 +3,12 @@
 # certificate on the seeded random suite (bench/optimality_suite.cpp), in parts of ten
 # scenarios, one process per core (IPOPT solves take turns inside a process), then the
 # summary of all parts.
-#   bash scripts/optimality.sh [COUNT [OUT [REFERENCE]]]   default: 200 scenarios into out/optimality
+#   bash scripts/optimality.sh [COUNT [OUT [REFERENCE...]]]   default: 200 scenarios into out/optimality
 # SCENARIOS="0 4 95 ..." runs those scenario indices only (one part each; COUNT is ignored).
-# With REFERENCE (an earlier run's OUT folder, or one results.csv such as
+# With REFERENCE (earlier runs' OUT folders or results.csv files, such as
 # docs/bench/optimality/results.csv, the last full run's) the plans only are run, each
-# against the best cost recorded there: a search change checked without the
-# certificate's hours.
+# against the cheapest cost recorded there for its scenario: a search change checked
+# without the certificate's hours.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 count=${1:-200}
@@ -16,8 +16,12 @@ out=${2:-out/optimality}
 reference=()
 if (($# >= 3)); then
   shopt -s nullglob
-  if [[ -f "$3" ]]; then recorded=("$3"); else recorded=("$3"/part*/results.csv); fi
-  ((${#recorded[@]} > 0)) || { echo "optimality: no part*/results.csv in $3" >&2; exit 1; }
+  recorded=()
+  for ref in "${@:3}"; do
+    if [[ -f "$ref" ]]; then found=("$ref"); else found=("$ref"/part*/results.csv); fi
+    ((${#found[@]} > 0)) || { echo "optimality: no part*/results.csv in $ref" >&2; exit 1; }
+    recorded+=("${found[@]}")
+  done
   reference=(--reference "${recorded[@]}")
 fi
 jobs=$(nproc)
