@@ -44,6 +44,18 @@ bool stopped(const IlqgResult& r) {
   return r.termination == IlqgTermination::kCancelled || r.termination == IlqgTermination::kTimeBudget;
 }
 
+// Folds a solve's stop into the plan's flags; false when it was cancelled (then it is
+// not reported).
+bool fold_stop(const IlqgResult& r, PlanResult* plan) {
+  plan->cancelled |= r.termination == IlqgTermination::kCancelled;
+  plan->budget_exhausted |= r.termination == IlqgTermination::kTimeBudget;
+  return r.termination != IlqgTermination::kCancelled;
+}
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
 // A start whose rollout diverged has no cost to compare (it reports the initial 0):
 // any finite plan beats it.
 bool usable(const IlqgResult& r) {
@@ -173,9 +185,7 @@ class Outcome {
   void finish(std::size_t index, const std::string& label, Solved&& solved) {
     std::lock_guard<std::mutex> lock(mutex_);
     IlqgResult& r = solved.result;
-    result_.cancelled |= r.termination == IlqgTermination::kCancelled;
-    result_.budget_exhausted |= r.termination == IlqgTermination::kTimeBudget;
-    if (r.termination == IlqgTermination::kCancelled) return;
+    if (!fold_stop(r, &result_)) return;
     result_.starts.push_back({label, r.cost, solved.iterations, r.termination});
     if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls});
     for (SmoothStage& stage : solved.smooth_stages) {
@@ -192,7 +202,7 @@ class Outcome {
     result_.best = std::move(r);
     result_.best_start = label;
     if (improves && hooks_.on_improvement) {
-      result_.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
+      result_.total_ms = ms_since(start_);
       hooks_.on_improvement(result_);
     }
   }
@@ -217,7 +227,7 @@ class Outcome {
   }
 
   PlanResult take() {
-    result_.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
+    result_.total_ms = ms_since(start_);
     return std::move(result_);
   }
 
@@ -328,7 +338,7 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
         so_far.starts.push_back({label, r.cost, polished[k].iterations, r.termination});
         so_far.best = r;
         so_far.best_start = label;
-        so_far.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        so_far.total_ms = ms_since(start);
         hooks.on_improvement(so_far);
       });
     }
@@ -337,9 +347,7 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
   // Kept in the candidates' order, whatever order the polishes finished in.
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     IlqgResult& r = polished[k].result;
-    result->cancelled |= r.termination == IlqgTermination::kCancelled;
-    result->budget_exhausted |= r.termination == IlqgTermination::kTimeBudget;
-    if (r.termination == IlqgTermination::kCancelled) continue;
+    if (!fold_stop(r, result)) continue;
     const std::string label = "mode polish of " + candidates[k].label;
     result->starts.push_back({label, r.cost, polished[k].iterations, r.termination});
     if (!usable(r) || !(r.cost < result->best.cost)) continue;
@@ -430,10 +438,8 @@ void finish_smooth(const DynamicsModel& dynamics, const OptimalControlProblem& p
   ilqg.max_iterations = options.smooth_finish_iterations;
   ilqg.cost_test_needs_full_step_model = true;
   IlqgResult r = solve_ilqg(*copy, problem, result->best.plan.controls, ilqg);
-  result->total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  result->cancelled |= r.termination == IlqgTermination::kCancelled;
-  result->budget_exhausted |= r.termination == IlqgTermination::kTimeBudget;
-  if (r.termination == IlqgTermination::kCancelled) return;
+  result->total_ms = ms_since(start);
+  if (!fold_stop(r, result)) return;
   result->starts.push_back({label, r.cost, r.iterations, r.termination});
   if (!usable(r) || !(r.cost < result->best.cost)) return;
   result->best = std::move(r);
@@ -459,7 +465,7 @@ PlanResult finish_set(const DynamicsModel& dynamics, SlackLaw law, double width,
   result.starts = std::move(ordered);
   if (!candidates.empty()) {
     polish_cheapest(dynamics, set.problem, candidates, options, hooks, pool, start, &result);
-    result.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    result.total_ms = ms_since(start);
   }
   if (law != SlackLaw::kHard) finish_smooth(dynamics, set.problem, law, width, options, hooks, start, &result);
   return result;
