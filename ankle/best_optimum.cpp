@@ -23,12 +23,14 @@ struct Start {
   std::vector<Control> controls;
   bool continuation = true;
   std::vector<State> states;  // non-empty: a state guess, solved feasibility-driven first
+  bool carry_states = false;  // ... and every stage from the previous stage's states
 };
 
 struct SmoothStage {
   double width = 0.0;
   double cost = INFINITY;  // under its own smooth law
   std::vector<Control> controls;
+  std::vector<State> states;  // its rollout under that law: the polish's first schedule
 };
 
 struct Solved {
@@ -80,31 +82,36 @@ Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalCont
   std::unique_ptr<DynamicsModel> dynamics = prototype.clone_model();
   std::vector<Control> controls = start.controls;
   Solved solved;
+  bool guess = !start.states.empty();
   IlqgOptions stage_options = ilqg;
   stage_options.cost_tolerance = options.stage_cost_tolerance;
-  stage_options.max_iterations = options.stage_max_iterations;
-  bool guess = !start.states.empty();
+  stage_options.max_iterations = start.carry_states ? options.carried_stage_max_iterations : options.stage_max_iterations;
+  std::vector<State> states = start.states;  // the state guess, carried when start.carry_states
+  // A state guess is solved feasibility-driven from it; otherwise from the controls.
+  const auto solve = [&](const IlqgOptions& o) {
+    IlqgResult r = guess ? solve_fddp(*dynamics, problem, states, controls, o) : solve_ilqg(*dynamics, problem, controls, o);
+    guess = start.carry_states;
+    return r;
+  };
   SmoothStage last;
   for (double w : start.continuation ? options.continuation_widths : std::vector<double>{}) {
     if (law == SlackLaw::kSmooth && w <= width) break;
     dynamics->set_slack(SlackLaw::kSmooth, w);
-    IlqgResult stage = guess ? solve_fddp(*dynamics, problem, start.states, controls, stage_options)
-                             : solve_ilqg(*dynamics, problem, controls, stage_options);
-    guess = false;
+    IlqgResult stage = solve(stage_options);
     solved.iterations += stage.iterations;
     if (stage.termination == IlqgTermination::kCancelled) {
       solved.result = std::move(stage);
       return solved;
     }
     controls = std::move(stage.plan.controls);
-    if (usable(stage)) last = {w, stage.cost, controls};
+    if (start.carry_states && usable(stage)) states = stage.plan.states;
+    if (usable(stage)) last = {w, stage.cost, controls, std::move(stage.plan.states)};
     if (usable(stage) && kept_for_polish(options, w)) solved.smooth_stages.push_back(last);
   }
   // The last stage stands for the narrowest width when the law's own width cut the chain.
   if (std::isfinite(last.cost) && !kept_for_polish(options, last.width)) solved.smooth_stages.push_back(last);
   dynamics->set_slack(law, width);
-  solved.result = guess ? solve_fddp(*dynamics, problem, start.states, controls, ilqg)
-                        : solve_ilqg(*dynamics, problem, controls, ilqg);
+  solved.result = solve(ilqg);
   solved.iterations += solved.result.iterations;
   return solved;
 }
@@ -147,13 +154,16 @@ std::vector<Start> basic_starts(const OptimalControlProblem& problem, const Esca
   for (int r = 0; r < options.random_starts; ++r) {
     starts.push_back({"random " + std::to_string(r + 1), random_piecewise_controls(problem, r), true, {}});
   }
-  if (options.straight_line_start) {
-    Start line{"straight line", std::vector<Control>(problem.horizon, Control::Zero()), true, {}};
-    const int n = problem.horizon;
-    for (int k = 0; k <= n; ++k) {
-      const double s = static_cast<double>(k) / n;
-      line.states.push_back((1.0 - s) * problem.x0 + s * problem.cost.x_des);
-    }
+  Start line{"straight line", std::vector<Control>(problem.horizon, Control::Zero()), true, {}};
+  const int n = problem.horizon;
+  for (int k = 0; k <= n; ++k) {
+    const double s = static_cast<double>(k) / n;
+    line.states.push_back((1.0 - s) * problem.x0 + s * problem.cost.x_des);
+  }
+  if (options.straight_line_start) starts.push_back(line);
+  if (options.carried_line_start) {
+    line.label = "carried straight line";
+    line.carry_states = true;
     starts.push_back(std::move(line));
   }
   return starts;
@@ -173,6 +183,7 @@ struct Candidate {
   std::string label;
   double cost = 0.0;
   std::vector<Control> controls;
+  std::vector<State> states;  // a smooth stage's own rollout; empty: the hard law's
 };
 
 // The requested set's finished starts, the best so far, and the anytime publication,
@@ -187,11 +198,12 @@ class Outcome {
     IlqgResult& r = solved.result;
     if (!fold_stop(r, &result_)) return;
     result_.starts.push_back({label, r.cost, solved.iterations, r.termination});
-    if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls});
+    if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls, {}});
     for (SmoothStage& stage : solved.smooth_stages) {
       char suffix[48];
       std::snprintf(suffix, sizeof suffix, " (smooth %g)", stage.width);
-      smooth_candidates_[stage.width].push_back({index, label + suffix, stage.cost, std::move(stage.controls)});
+      smooth_candidates_[stage.width].push_back(
+          {index, label + suffix, stage.cost, std::move(stage.controls), std::move(stage.states)});
     }
     if (have_best_ && !beats(r, index, result_.best, best_index_)) return;
     // A tie taken for the listed order keeps the result independent of which thread
@@ -299,7 +311,12 @@ Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& r
   Solved solved;
   std::vector<Control> controls = candidate.controls;
   for (int round = 0; round < rounds; ++round) {
-    const SchedulePolishResult polished = polish_schedule(reference, problem, controls, options);
+    // A smooth stage starts from its own states' schedule, later rounds from the
+    // hard-law rollout of the finishing solve's plan.
+    const SchedulePolishResult polished =
+        round == 0 && !candidate.states.empty()
+            ? polish_schedule(reference, problem, controls, hard_schedule(reference.parameters(), candidate.states), options)
+            : polish_schedule(reference, problem, controls, options);
     IlqgResult r = solve_ilqg(*hard, problem, polished.controls, ilqg);
     solved.iterations += polished.iterations + r.iterations;
     if (round > 0 && !(usable(r) && r.cost < solved.result.cost * (1.0 - 1e-9))) break;

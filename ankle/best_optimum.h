@@ -41,8 +41,20 @@ struct EscapeOptions {
   std::vector<double> co_contraction_levels = {0.3};       // constant vv1 = vv2 starts
   // A feasibility-driven start (solve_fddp) from states on the straight line x0 -> x_des
   // with zero controls: linearised along the line, not along a rollout that may leave
-  // the strings slack.
+  // the strings slack. Its first stage starts from the line; the others from the
+  // previous stage's controls.
   bool straight_line_start = true;
+  // The same line with its state guess carried through the whole continuation
+  // ("carried straight line"): every stage, the last one too, is solved
+  // feasibility-driven from the previous stage's states, so narrowing the width cannot
+  // throw the trajectory out of its basin. On random-2011-095 the first start's stages
+  // drifted from 0.0033 at width 0.05 to 0.0116 at 0.005 while the carried states
+  // stayed in IPOPT's basin (0.0024); replacing the first start instead of adding this
+  // one lost -027's best plan (docs/optimality.md).
+  bool carried_line_start = true;
+  // Its stages' cap: the first one, from the line's gaps, needed 386 iterations on
+  // random-2011-095 and ended in a poorer basin when capped at 200.
+  int carried_stage_max_iterations = 500;
   int random_starts = 2;  // deterministic pseudo-random piecewise-constant control starts
   // Start from the other actuator sets' plans (the hybrid also from their whole,
   // polished plans: twice the search, for the guarantee that it is never worse).

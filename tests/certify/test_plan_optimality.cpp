@@ -18,6 +18,7 @@
 #include <tuple>
 
 #include "app/certify_problem.h"
+#include "app/planning.h"
 #include "scenario/random_scenario.h"
 #include "scenario/scenario.h"
 
@@ -102,6 +103,35 @@ INSTANTIATE_TEST_SUITE_P(RandomSuite, SmoothFinish, ::testing::Values(22, 118),
                          [](const ::testing::TestParamInfo<int>& info) {
                            return "random_2011_" + std::to_string(info.param);
                          });
+
+// random-2011-095 (pneumatic only, hard law, 441 knots): the carried straight line
+// (EscapeOptions::carried_line_start) must keep its state guess through the whole
+// continuation. Re-rolled from the controls alone, the straight line's smooth stages
+// drifted out of IPOPT's basin (0.0033 at width 0.05, 0.0116 at 0.005) and every
+// polish ended near 0.0104, 6.1 times the certificate's best, 0.0016960
+// (`hybrid-studio certify` on the case, start "modes of random 3"; certifying live
+// takes minutes). Only the zero start, the carried line and one polish, so the plan
+// takes a minute at most. Catches a continuation that drops the state guess after its
+// first stage, and a stage cap too short for the first stage to leave the line's gaps.
+TEST(StateGuess, CarriedThroughTheContinuationReachesTheCertificatesBasinOnRandom095) {
+  constexpr double kCertified = 0.0016960258546443098;
+  const Scenario s = random_scenario(2011, 95);
+  ASSERT_EQ(s.actuators, ActuatorSet::kPneumaticOnly);
+  ASSERT_EQ(s.slack, SlackLaw::kHard);
+  const ModelPtr m = load_scenario_model(s);
+  EscapeOptions options;
+  options.co_contraction_levels = {};
+  options.straight_line_start = false;
+  options.random_starts = 0;
+  options.cross_warm_starts = false;
+  options.polished_starts = 1;
+  options.polished_smooth_stages = 0;
+  const PlanOutcome plan = run_plan(s, m.get(), options);
+  std::printf("%s: plan %.8g (%s), certificate %.8g\n", s.name.c_str(), plan.result.best.cost,
+              plan.result.best_start.c_str(), kCertified);
+  EXPECT_LE(plan.result.best.cost, (1.0 + kTarget) * kCertified);
+  EXPECT_EQ(plan.result.best_start, "mode polish of carried straight line");
+}
 
 }  // namespace
 }  // namespace has

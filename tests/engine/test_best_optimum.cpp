@@ -66,17 +66,19 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
   });
   EXPECT_TRUE(labelled) << best.best_start;
   // The zero start, the co-contraction start (valves enabled), two random starts, the
-  // straight line and the two siblings, in that order, and for the hybrid the two
+  // straight line, the carried straight line and the two siblings, in that order, and for the hybrid the two
   // single sets' whole plans; under the hard law then the mode polishes of the
   // cheapest distinct ones and of their smooth stages (ankle/schedule_polish.h, one
   // to max_polishes(EscapeOptions) of them), never under the smooth; under the smooth
   // law the one finish of the best listed start.
   const bool hard = law == SlackLaw::kHard;
   const bool hybrid = set == ActuatorSet::kHybrid;
-  const std::size_t listed = (control_enabled(set, kValve1) ? 7u : 6u) + (hybrid ? 2u : 0u);
+  const std::size_t listed = (control_enabled(set, kValve1) ? 8u : 7u) + (hybrid ? 2u : 0u);
   EXPECT_EQ(best.starts.front().label, "zero");
   ASSERT_GE(best.starts.size(), listed);
-  const std::size_t siblings = listed - (hybrid ? 3u : 1u);
+  const std::size_t siblings = listed - (hybrid ? 3u : 1u);  // the second sibling
+  EXPECT_EQ(best.starts[siblings - 3].label, "straight line");
+  EXPECT_EQ(best.starts[siblings - 2].label, "carried straight line");
   EXPECT_EQ(best.starts[siblings].label.rfind("from ", 0), 0u) << best.starts[siblings].label;
   if (hybrid) {
     EXPECT_EQ(best.starts[listed - 2].label, "from the motor plan");
