@@ -30,7 +30,6 @@ struct SmoothStage {
   double width = 0.0;
   double cost = INFINITY;  // under its own smooth law
   std::vector<Control> controls;
-  std::vector<State> states;  // its rollout under that law: the polish's first schedule
 };
 
 struct Solved {
@@ -105,7 +104,7 @@ Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalCont
     }
     controls = std::move(stage.plan.controls);
     if (start.carry_states && usable(stage)) states = stage.plan.states;
-    if (usable(stage)) last = {w, stage.cost, controls, std::move(stage.plan.states)};
+    if (usable(stage)) last = {w, stage.cost, controls};
     if (usable(stage) && kept_for_polish(options, w)) solved.smooth_stages.push_back(last);
   }
   // The last stage stands for the narrowest width when the law's own width cut the chain.
@@ -183,7 +182,6 @@ struct Candidate {
   std::string label;
   double cost = 0.0;
   std::vector<Control> controls;
-  std::vector<State> states;  // a smooth stage's own rollout; empty: the hard law's
 };
 
 // The requested set's finished starts, the best so far, and the anytime publication,
@@ -198,12 +196,11 @@ class Outcome {
     IlqgResult& r = solved.result;
     if (!fold_stop(r, &result_)) return;
     result_.starts.push_back({label, r.cost, solved.iterations, r.termination});
-    if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls, {}});
+    if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls});
     for (SmoothStage& stage : solved.smooth_stages) {
       char suffix[48];
       std::snprintf(suffix, sizeof suffix, " (smooth %g)", stage.width);
-      smooth_candidates_[stage.width].push_back(
-          {index, label + suffix, stage.cost, std::move(stage.controls), std::move(stage.states)});
+      smooth_candidates_[stage.width].push_back({index, label + suffix, stage.cost, std::move(stage.controls)});
     }
     if (have_best_ && !beats(r, index, result_.best, best_index_)) return;
     // A tie taken for the listed order keeps the result independent of which thread
@@ -311,12 +308,7 @@ Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& r
   Solved solved;
   std::vector<Control> controls = candidate.controls;
   for (int round = 0; round < rounds; ++round) {
-    // A smooth stage starts from its own states' schedule, later rounds from the
-    // hard-law rollout of the finishing solve's plan.
-    const SchedulePolishResult polished =
-        round == 0 && !candidate.states.empty()
-            ? polish_schedule(reference, problem, controls, hard_schedule(reference.parameters(), candidate.states), options)
-            : polish_schedule(reference, problem, controls, options);
+    const SchedulePolishResult polished = polish_schedule(reference, problem, controls, options);
     IlqgResult r = solve_ilqg(*hard, problem, polished.controls, ilqg);
     solved.iterations += polished.iterations + r.iterations;
     if (round > 0 && !(usable(r) && r.cost < solved.result.cost * (1.0 - 1e-9))) break;

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <set>
-#include <stdexcept>
 
 #include "ankle/ilqg.h"
 
@@ -171,18 +170,8 @@ std::vector<Row> schedule_rows(const PlantParameters& p, const TautSchedule& sch
 
 SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
                                      const std::vector<Control>& controls, const SchedulePolishOptions& options) {
-  AnalyticDynamics law = hard;
-  law.set_slack(SlackLaw::kHard, 0.0);
-  return polish_schedule(hard, problem, controls, hard_schedule(hard.parameters(), rollout(law, problem.x0, controls)),
-                         options);
-}
-
-SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
-                                     const std::vector<Control>& controls, const TautSchedule& first,
-                                     const SchedulePolishOptions& options) {
-  if (first.size() != controls.size()) throw std::invalid_argument("polish_schedule: the first schedule's length is not the horizon");
   Polisher polisher(hard, problem, controls, options);
-  Tried incumbent = polisher.solve(first, controls, true);
+  Tried incumbent = polisher.solve(hard_schedule(polisher.plant(), polisher.hard_rollout(controls)), controls, true);
   std::set<TautSchedule> visited = {incumbent.schedule};
   int kept = 0;
   bool moved = true;

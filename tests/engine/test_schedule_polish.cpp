@@ -203,36 +203,6 @@ TEST(SchedulePolish, IsNeverDearerThanItsInputAndReportsItsHardLawCost) {
   }
 }
 
-// From a given first schedule: the hard-law rollout's own gives exactly the one-argument
-// polish (the same solves in the same order), and a schedule of the wrong length is
-// refused by name rather than read past its end.
-TEST(SchedulePolish, FromAGivenFirstScheduleStartsThere) {
-  const AnalyticDynamics hard = test::analytic_dynamics(SlackLaw::kHard, 0.01);
-  const OptimalControlProblem problem = test::paper_problem(kCase1, ActuatorSet::kPneumaticOnly);
-  const std::vector<Control> controls(test::kHorizon, Control(0.6, 0.2, 0.0));
-  SchedulePolishOptions options;
-  options.max_solves = 4;
-  AnalyticDynamics roll = hard;
-  const TautSchedule own = hard_schedule(hard.parameters(), rollout(roll, problem.x0, controls));
-  const SchedulePolishResult implied = polish_schedule(hard, problem, controls, options);
-  const SchedulePolishResult given = polish_schedule(hard, problem, controls, own, options);
-  EXPECT_EQ(given.cost, implied.cost);
-  EXPECT_EQ(given.solves, implied.solves);
-  EXPECT_EQ(given.iterations, implied.iterations);
-  // All taut: a different first solve, so a different path through the schedules.
-  const TautSchedule taut(test::kHorizon, {true, true});
-  const SchedulePolishResult other = polish_schedule(hard, problem, controls, taut, options);
-  EXPECT_NE(other.iterations, implied.iterations);
-  EXPECT_LE(other.cost, other.given_cost);
-  const TautSchedule short_one(test::kHorizon - 1, {true, true});
-  try {
-    polish_schedule(hard, problem, controls, short_one, options);
-    ADD_FAILURE() << "a schedule one knot short was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("first schedule"), std::string::npos) << e.what();
-  }
-}
-
 // Case 2, pneumatic only, default Wu: the search without the polish stops at 0.0262215,
 // 0.94 % above the certificate's best, 0.0259777 (docs/certificate.md: IPOPT's own
 // mode-schedule polish, which moves one switch of muscle 1 by one knot). The planner's
