@@ -81,16 +81,15 @@ Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalCont
   std::unique_ptr<DynamicsModel> dynamics = prototype.clone_model();
   std::vector<Control> controls = start.controls;
   Solved solved;
-  bool guess = !start.states.empty();
   IlqgOptions stage_options = ilqg;
   stage_options.cost_tolerance = options.stage_cost_tolerance;
   stage_options.max_iterations = start.carry_states ? options.carried_stage_max_iterations : options.stage_max_iterations;
-  std::vector<State> states = start.states;  // the state guess, carried when start.carry_states
-  // A state guess is solved feasibility-driven from it; otherwise from the controls.
+  // While there is a state guess, each solve is feasibility-driven from it. Other starts
+  // drop it after their first stage; a carried one takes each stage's states.
+  std::vector<State> guess = start.states;
   const auto solve = [&](const IlqgOptions& o) {
-    IlqgResult r = guess ? solve_fddp(*dynamics, problem, states, controls, o) : solve_ilqg(*dynamics, problem, controls, o);
-    guess = start.carry_states;
-    return r;
+    return guess.empty() ? solve_ilqg(*dynamics, problem, controls, o)
+                         : solve_fddp(*dynamics, problem, guess, controls, o);
   };
   SmoothStage last;
   for (double w : start.continuation ? options.continuation_widths : std::vector<double>{}) {
@@ -103,7 +102,8 @@ Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalCont
       return solved;
     }
     controls = std::move(stage.plan.controls);
-    if (start.carry_states && usable(stage)) states = stage.plan.states;
+    if (!start.carry_states) guess.clear();
+    else if (usable(stage)) guess = std::move(stage.plan.states);
     if (usable(stage)) last = {w, stage.cost, controls};
     if (usable(stage) && kept_for_polish(options, w)) solved.smooth_stages.push_back(last);
   }
@@ -153,6 +153,7 @@ std::vector<Start> basic_starts(const OptimalControlProblem& problem, const Esca
   for (int r = 0; r < options.random_starts; ++r) {
     starts.push_back({"random " + std::to_string(r + 1), random_piecewise_controls(problem, r), true, {}});
   }
+  if (!options.straight_line_start && !options.carried_line_start) return starts;
   Start line{"straight line", std::vector<Control>(problem.horizon, Control::Zero()), true, {}};
   const int n = problem.horizon;
   for (int k = 0; k <= n; ++k) {

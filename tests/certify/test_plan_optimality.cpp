@@ -110,9 +110,10 @@ INSTANTIATE_TEST_SUITE_P(RandomSuite, SmoothFinish, ::testing::Values(22, 118),
 // drifted out of IPOPT's basin (0.0033 at width 0.05, 0.0116 at 0.005) and every
 // polish ended near 0.0104, 6.1 times the certificate's best, 0.0016960
 // (`hybrid-studio certify` on the case, start "modes of random 3"; certifying live
-// takes minutes). Only the zero start, the carried line and one polish, so the plan
-// takes a minute at most. Catches a continuation that drops the state guess after its
-// first stage, and a stage cap too short for the first stage to leave the line's gaps.
+// takes minutes). Only the zero start, the carried line and one polish: the plan takes
+// about a minute (58 to 66 s at load 3 to 7, 20 s of CPU). Catches a continuation that drops the state guess after its
+// first stage (with the guess dropped the plan ended at 0.010472, 6.2 times the
+// certificate), and a stage cap too short for the first stage to leave the line's gaps.
 TEST(StateGuess, CarriedThroughTheContinuationReachesTheCertificatesBasinOnRandom095) {
   constexpr double kCertified = 0.0016960258546443098;
   const Scenario s = random_scenario(2011, 95);

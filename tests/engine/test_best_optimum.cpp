@@ -66,8 +66,8 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
   });
   EXPECT_TRUE(labelled) << best.best_start;
   // The zero start, the co-contraction start (valves enabled), two random starts, the
-  // straight line, the carried straight line and the two siblings, in that order, and for the hybrid the two
-  // single sets' whole plans; under the hard law then the mode polishes of the
+  // straight line, the carried straight line and the two siblings, in that order, and
+  // for the hybrid the two single sets' whole plans; under the hard law then the mode polishes of the
   // cheapest distinct ones and of their smooth stages (ankle/schedule_polish.h, one
   // to max_polishes(EscapeOptions) of them), never under the smooth; under the smooth
   // law the one finish of the best listed start.
