@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "ankle/ilqg.h"
@@ -13,11 +14,19 @@ namespace {
 using Row = engine::LinearStateRow<kStateDim>;
 using Solve = engine::AugmentedLagrangianResult<kStateDim, kControlDim>;
 
-// A run of knots [first, last] of one muscle whose modes to flip; lower priority first.
+// A run of knots [first, last] of one muscle whose modes to flip; lower priority first
+// (a handover shift: after every single-muscle move).
 struct FlipRun {
   int muscle = 0;
   int first = 0, last = 0;
   double priority = 0.0;
+  bool handover = false;
+};
+
+// A neighbour: one run flipped, or two (one per muscle) for a handover shift.
+struct Move {
+  FlipRun run;
+  std::optional<FlipRun> paired;
 };
 
 // One fixed-schedule solve and its controls' hard-law cost.
@@ -65,16 +74,56 @@ void add_switch_shifts(const PlantParameters& p, const Tried& t, std::vector<Fli
   }
 }
 
-std::vector<FlipRun> neighbours(const PlantParameters& p, const Tried& t, double pressed) {
-  std::vector<FlipRun> runs;
-  if (t.solve.multipliers.size() == 2 * (t.schedule.size() - 1)) add_pressed_runs(t, pressed, &runs);
-  add_switch_shifts(p, t, &runs);
-  std::stable_sort(runs.begin(), runs.end(), [](const FlipRun& a, const FlipRun& b) { return a.priority < b.priority; });
-  return runs;
+// The knots where muscle m's mode changes (k: knot k differs from knot k - 1).
+std::vector<int> switches(const TautSchedule& schedule, int m) {
+  std::vector<int> at;
+  for (int k = 2; k < static_cast<int>(schedule.size()); ++k) {
+    if (schedule[k][m] != schedule[k - 1][m]) at.push_back(k);
+  }
+  return at;
 }
 
-TautSchedule flipped(TautSchedule schedule, const FlipRun& run) {
-  for (int k = run.first; k <= run.last; ++k) schedule[k][run.muscle] = !schedule[k][run.muscle];
+int nearest(const std::vector<int>& knots, int k) {
+  int best = -1;
+  for (int j : knots) if (best < 0 || std::abs(j - k) < std::abs(best - k)) best = j;
+  return best;
+}
+
+// A switch of one muscle and the nearest switch of the other, both moved one knot
+// earlier and both one later. Where one string takes over from the other, moving
+// either switch alone holds both strings taut (co-contraction) or both slack for a
+// knot, which each costs more; moving the handover as a whole may not.
+void add_handover_shifts(const Tried& t, std::vector<Move>* moves) {
+  const std::vector<int> first = switches(t.schedule, 0), second = switches(t.schedule, 1);
+  for (int a : first) {
+    for (int b : second) {
+      if (nearest(second, a) != b && nearest(first, b) != a) continue;
+      const double priority = std::abs(a - b);  // the closer the pair, the earlier
+      moves->push_back({{0, a - 1, a - 1, priority, true}, FlipRun{1, b - 1, b - 1, priority, true}});
+      moves->push_back({{0, a, a, priority, true}, FlipRun{1, b, b, priority, true}});
+    }
+  }
+}
+
+std::vector<Move> neighbours(const PlantParameters& p, const Tried& t, const SchedulePolishOptions& options) {
+  std::vector<FlipRun> runs;
+  if (t.solve.multipliers.size() == 2 * (t.schedule.size() - 1)) add_pressed_runs(t, options.pressed, &runs);
+  add_switch_shifts(p, t, &runs);
+  std::vector<Move> moves;
+  for (const FlipRun& run : runs) moves.push_back({run, std::nullopt});
+  if (options.handover_shifts) add_handover_shifts(t, &moves);
+  std::stable_sort(moves.begin(), moves.end(), [](const Move& a, const Move& b) {
+    if (a.run.handover != b.run.handover) return b.run.handover;
+    return a.run.priority < b.run.priority;
+  });
+  return moves;
+}
+
+TautSchedule flipped(TautSchedule schedule, const Move& move) {
+  for (const FlipRun* run : {&move.run, move.paired ? &*move.paired : nullptr}) {
+    if (!run) continue;
+    for (int k = run->first; k <= run->last; ++k) schedule[k][run->muscle] = !schedule[k][run->muscle];
+  }
   return schedule;
 }
 
@@ -177,9 +226,9 @@ SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const Optimal
   bool moved = true;
   while (moved && polisher.budget_left()) {
     moved = false;
-    for (const FlipRun& run : neighbours(polisher.plant(), incumbent, options.pressed)) {
+    for (const Move& move : neighbours(polisher.plant(), incumbent, options)) {
       if (!polisher.budget_left()) break;
-      TautSchedule next = flipped(incumbent.schedule, run);
+      TautSchedule next = flipped(incumbent.schedule, move);
       if (!visited.insert(next).second) continue;  // e.g. undoing the last move
       Tried tried = polisher.solve(next, incumbent.solve.solve.plan.controls, true);
       if (tried.cost < incumbent.cost * (1.0 - 1e-9)) {

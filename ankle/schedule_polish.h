@@ -14,9 +14,11 @@
 // Then neighbouring schedules, first improvement kept, never one visited before: a run
 // of knots whose rows are pressed (non-zero multiplier: the optimum pushes against a
 // switch there, the harder the earlier), and each switch moved one knot earlier or
-// later (discrete switching times, which no multiplier prices). The search ends at a
-// schedule with no cheaper neighbour, or at its solve budget. The same moves as the
-// certificate's polish (certify/mode_polish.h), found here by the planner's own solver:
+// later (discrete switching times, which no multiplier prices); after those, each
+// handover moved as a whole: a switch of one muscle and the nearest switch of the
+// other, both one knot earlier or both one later. The search ends at a schedule with
+// no cheaper neighbour, or at its solve budget. The certificate's polish
+// (certify/mode_polish.h) makes the same moves but the handover shifts, with IPOPT;
 // the two share no code.
 //
 // Every cost is the controls re-rolled under the hard law, and the result is never
@@ -43,6 +45,10 @@ struct SchedulePolishOptions {
   // than 1e-7, docs/optimality.md); 1e-7 is the certificate's choice too.
   double margin = 1e-7;
   double pressed = 1e-10;    // a row is pressed when its multiplier exceeds this
+  // Handover shifts as neighbours too. On random-2011-075 (pneumatic) one string took
+  // over from the other between knots 115 and 122; each switch moved alone cost more,
+  // both moved one knot earlier reached the best known (docs/optimality.md).
+  bool handover_shifts = true;
   engine::AugmentedLagrangianOptions solve = default_solve();  // violation_tolerance: see margin
 
   // A fixed-mode optimum often holds the motor on its bound and a string on its edge,
