@@ -134,5 +134,37 @@ TEST(StateGuess, CarriedThroughTheContinuationReachesTheCertificatesBasinOnRando
   EXPECT_EQ(plan.result.best_start, "mode polish of carried straight line");
 }
 
+// random-2011-075 (pneumatic only, hard law, 212 knots): one string takes over from the
+// other between knots 115 and 122. From the zero start the polish stopped at a
+// schedule where each switch moved alone costs more (0.16778, 3.8 % above the best
+// known); the handover moved as a whole, both switches one knot earlier, reaches the
+// best known, 0.16156934 (the certificate's polish of an earlier plan,
+// docs/bench/optimality/results.csv). Only the zero start and one polish, planned with
+// and without the handover shifts (about 35 s of CPU for both). Catches a polish
+// without them: the plan without is checked to miss by more than 1 %.
+TEST(HandoverShift, TakesThePolishToTheBestKnownOnRandom075) {
+  constexpr double kBestKnown = 0.16156933644811936;
+  const Scenario s = random_scenario(2011, 75);
+  ASSERT_EQ(s.actuators, ActuatorSet::kPneumaticOnly);
+  ASSERT_EQ(s.slack, SlackLaw::kHard);
+  const ModelPtr m = load_scenario_model(s);
+  EscapeOptions options;
+  options.co_contraction_levels = {};
+  options.straight_line_start = false;
+  options.carried_line_start = false;
+  options.random_starts = 0;
+  options.cross_warm_starts = false;
+  options.polished_starts = 1;
+  options.polished_smooth_stages = 0;
+  const PlanOutcome with = run_plan(s, m.get(), options);
+  options.mode_polish.handover_shifts = false;
+  const PlanOutcome without = run_plan(s, m.get(), options);
+  std::printf("%s: with handover shifts %.8g, without %.8g, best known %.8g\n", s.name.c_str(),
+              with.result.best.cost, without.result.best.cost, kBestKnown);
+  EXPECT_GT(without.result.best.cost, 1.01 * kBestKnown) << "the single moves reach it: the test shows nothing";
+  EXPECT_LE(with.result.best.cost, (1.0 + kTarget) * kBestKnown);
+  EXPECT_EQ(with.result.best_start, "mode polish of zero");
+}
+
 }  // namespace
 }  // namespace has
