@@ -35,6 +35,7 @@ struct SmoothStage {
 struct Solved {
   IlqgResult result;
   int iterations = 0;
+  std::vector<engine::StageReport> stages;  // the continuation's, widest first
   // Smooth stages of the continuation kept for the polish (EscapeOptions::
   // polished_stage_widths): under the hard law their schedules can lie in a better
   // basin than the hard solve ends in.
@@ -97,6 +98,7 @@ Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalCont
     dynamics->set_slack(SlackLaw::kSmooth, w);
     IlqgResult stage = solve(stage_options);
     solved.iterations += stage.iterations;
+    solved.stages.push_back({w, stage.cost, stage.iterations, stage.termination});
     if (stage.termination == IlqgTermination::kCancelled) {
       solved.result = std::move(stage);
       return solved;
@@ -196,7 +198,7 @@ class Outcome {
     std::lock_guard<std::mutex> lock(mutex_);
     IlqgResult& r = solved.result;
     if (!fold_stop(r, &result_)) return;
-    result_.starts.push_back({label, r.cost, solved.iterations, r.termination});
+    result_.starts.push_back({label, r.cost, solved.iterations, r.termination, std::move(solved.stages)});
     if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls});
     for (SmoothStage& stage : solved.smooth_stages) {
       char suffix[48];
@@ -345,7 +347,7 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
         if (!hooks.on_improvement || !usable(r) || !(r.cost < published)) return;
         published = r.cost;
         PlanResult so_far = *result;
-        so_far.starts.push_back({label, r.cost, polished[k].iterations, r.termination});
+        so_far.starts.push_back({label, r.cost, polished[k].iterations, r.termination, {}});
         so_far.best = r;
         so_far.best_start = label;
         so_far.total_ms = ms_since(start);
@@ -359,7 +361,7 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
     IlqgResult& r = polished[k].result;
     if (!fold_stop(r, result)) continue;
     const std::string label = "mode polish of " + candidates[k].label;
-    result->starts.push_back({label, r.cost, polished[k].iterations, r.termination});
+    result->starts.push_back({label, r.cost, polished[k].iterations, r.termination, {}});
     if (!usable(r) || !(r.cost < result->best.cost)) continue;
     result->best = std::move(r);
     result->best_start = label;
@@ -450,7 +452,7 @@ void finish_smooth(const DynamicsModel& dynamics, const OptimalControlProblem& p
   IlqgResult r = solve_ilqg(*copy, problem, result->best.plan.controls, ilqg);
   result->total_ms = ms_since(start);
   if (!fold_stop(r, result)) return;
-  result->starts.push_back({label, r.cost, r.iterations, r.termination});
+  result->starts.push_back({label, r.cost, r.iterations, r.termination, {}});
   if (!usable(r) || !(r.cost < result->best.cost)) return;
   result->best = std::move(r);
   result->best_start = label;

@@ -26,10 +26,18 @@ nlohmann::json to_array(const Vector& v) {
 nlohmann::json starts_json(const PlanResult& result) {
   nlohmann::json starts = nlohmann::json::array();
   for (const StartReport& s : result.starts) {
+    nlohmann::json stages = nlohmann::json::array();
+    for (const engine::StageReport& st : s.stages) {
+      stages.push_back({{"width", st.parameter},
+                        {"cost", st.cost},
+                        {"iterations", st.iterations},
+                        {"termination", std::string(to_string(st.termination))}});
+    }
     starts.push_back({{"start", s.label},
                       {"cost", s.cost},
                       {"iterations", s.iterations},
-                      {"termination", std::string(to_string(s.termination))}});
+                      {"termination", std::string(to_string(s.termination))},
+                      {"stages", std::move(stages)}});
   }
   return starts;
 }

@@ -11,11 +11,21 @@
 
 namespace has::engine {
 
+// One stage of a start's continuation: solved at `parameter` (the ankle: the smooth
+// slack flag's width), its cost under that stage's own problem.
+struct StageReport {
+  double parameter = 0.0;
+  double cost = 0.0;
+  int iterations = 0;
+  IlqgTermination termination = IlqgTermination::kMaxIterations;
+};
+
 struct StartReport {
   std::string label;  // "zero", "co-contraction 0.3", "from motor", ...
   double cost = 0.0;  // under the requested problem
   int iterations = 0; // solver iterations over all of the start's stages
   IlqgTermination termination = IlqgTermination::kMaxIterations;
+  std::vector<StageReport> stages;  // the continuation's stages in order, before the final solve
 };
 
 template <int NX, int NU>

@@ -207,6 +207,19 @@ TEST(PlanSummaryJson, HoldsTheResultOfThePlan) {
   EXPECT_EQ(j["best_start"], result.best_start);
   ASSERT_EQ(j["starts"].size(), result.starts.size());
   EXPECT_GT(result.starts.size(), 1u) << "the default plan tries several starts";
+  // Each start's continuation stages, as the plan reported them (the zero start has some).
+  for (std::size_t k = 0; k < result.starts.size(); ++k) {
+    const std::vector<engine::StageReport>& stages = result.starts[k].stages;
+    const nlohmann::json& listed = j["starts"][k]["stages"];
+    ASSERT_EQ(listed.size(), stages.size()) << result.starts[k].label;
+    for (std::size_t s = 0; s < stages.size(); ++s) {
+      EXPECT_TRUE(same_bits(listed[s]["width"].get<double>(), stages[s].parameter));
+      EXPECT_TRUE(same_bits(listed[s]["cost"].get<double>(), stages[s].cost));
+      EXPECT_EQ(listed[s]["iterations"].get<int>(), stages[s].iterations);
+      EXPECT_EQ(listed[s]["termination"], std::string(to_string(stages[s].termination)));
+    }
+  }
+  EXPECT_FALSE(result.starts.front().stages.empty()) << result.starts.front().label;
 }
 
 TEST(PlanSummaryJson, SettingsParseBackToTheSameScenario) {

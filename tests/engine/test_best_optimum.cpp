@@ -137,6 +137,46 @@ TEST(PlanBest, EscapesTheStalledPneumaticOnlySolveInCase1) {
   EXPECT_LT(best.best.cost, 0.1 * single.best.cost);
 }
 
+// Each start reports its continuation's stages: the widths it was solved at, in order,
+// each with that stage's cost and iterations. The zero start's first stage is checked
+// against the same solve made here (ILQG from zero controls at width 0.05 with the
+// stages' tolerance and cap): the same arithmetic, so the same bits. Under a smooth
+// law of width 0.01 the chain stops above it (0.05, 0.02). Warm starts and polishes
+// have no continuation. Catches stages reported in the wrong order, at the wrong
+// width, with another stage's cost, or the final solve counted as a stage.
+TEST(PlanBest, ReportsEachStartsContinuationStages) {
+  const EscapeOptions defaults;
+  for (SlackLaw law : {SlackLaw::kHard, SlackLaw::kSmooth}) {
+    const PlanResult& best = planned(kCase1, ActuatorSet::kPneumaticOnly, law, true);
+    const auto zero = std::find_if(best.starts.begin(), best.starts.end(), [](const StartReport& s) { return s.label == "zero"; });
+    ASSERT_NE(zero, best.starts.end());
+    std::vector<double> expected_widths;
+    for (double w : defaults.continuation_widths) if (law == SlackLaw::kHard || w > kSmoothWidth) expected_widths.push_back(w);
+    ASSERT_EQ(zero->stages.size(), expected_widths.size()) << law_name(law);
+    int stage_iterations = 0;
+    for (std::size_t j = 0; j < expected_widths.size(); ++j) {
+      EXPECT_EQ(zero->stages[j].parameter, expected_widths[j]) << law_name(law) << " stage " << j;
+      EXPECT_GT(zero->stages[j].iterations, 0);
+      stage_iterations += zero->stages[j].iterations;
+    }
+    EXPECT_LT(stage_iterations, zero->iterations) << "the final solve is not a stage";
+    AnalyticDynamics first = test::analytic_dynamics(SlackLaw::kSmooth, expected_widths[0]);
+    IlqgOptions stage = defaults.ilqg;
+    stage.cost_tolerance = defaults.stage_cost_tolerance;
+    stage.max_iterations = defaults.stage_max_iterations;
+    const IlqgResult r = solve_ilqg(first, test::paper_problem(kCase1, ActuatorSet::kPneumaticOnly),
+                                    test::zero_controls(), stage);
+    EXPECT_EQ(zero->stages[0].cost, r.cost) << law_name(law);
+    EXPECT_EQ(zero->stages[0].iterations, r.iterations) << law_name(law);
+    EXPECT_EQ(zero->stages[0].termination, r.termination) << law_name(law);
+    for (const StartReport& s : best.starts) {
+      if (s.label.starts_with("from ") || s.label.starts_with("mode polish of ") || s.label.starts_with("finish of ")) {
+        EXPECT_TRUE(s.stages.empty()) << s.label;
+      }
+    }
+  }
+}
+
 class HybridDominates : public ::testing::TestWithParam<std::tuple<State, Control>> {};
 
 TEST_P(HybridDominates, HybridIsNeverWorseThanEitherSingleSet) {
