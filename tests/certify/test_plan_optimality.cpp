@@ -104,6 +104,23 @@ INSTANTIATE_TEST_SUITE_P(RandomSuite, SmoothFinish, ::testing::Values(22, 118),
                            return "random_2011_" + std::to_string(info.param);
                          });
 
+bool is_hard_pneumatic(const Scenario& s) {
+  return s.actuators == ActuatorSet::kPneumaticOnly && s.slack == SlackLaw::kHard;
+}
+
+// A search of the zero start and the carried straight line, without cross-set starts,
+// and one polish: the plan of a test of one mechanism, in about a minute.
+EscapeOptions zero_start_and_one_polish() {
+  EscapeOptions options;
+  options.co_contraction_levels = {};
+  options.straight_line_start = false;
+  options.random_starts = 0;
+  options.cross_warm_starts = false;
+  options.polished_starts = 1;
+  options.polished_smooth_stages = 0;
+  return options;
+}
+
 // random-2011-095 (pneumatic only, hard law, 441 knots): the carried straight line
 // (EscapeOptions::carried_line_start) must keep its state guess through the whole
 // continuation. Re-rolled from the controls alone, the straight line's smooth stages
@@ -117,17 +134,9 @@ INSTANTIATE_TEST_SUITE_P(RandomSuite, SmoothFinish, ::testing::Values(22, 118),
 TEST(StateGuess, CarriedThroughTheContinuationReachesTheCertificatesBasinOnRandom095) {
   constexpr double kCertified = 0.0016960258546443098;
   const Scenario s = random_scenario(2011, 95);
-  ASSERT_EQ(s.actuators, ActuatorSet::kPneumaticOnly);
-  ASSERT_EQ(s.slack, SlackLaw::kHard);
+  ASSERT_TRUE(is_hard_pneumatic(s)) << "the suite's generator changed";
   const ModelPtr m = load_scenario_model(s);
-  EscapeOptions options;
-  options.co_contraction_levels = {};
-  options.straight_line_start = false;
-  options.random_starts = 0;
-  options.cross_warm_starts = false;
-  options.polished_starts = 1;
-  options.polished_smooth_stages = 0;
-  const PlanOutcome plan = run_plan(s, m.get(), options);
+  const PlanOutcome plan = run_plan(s, m.get(), zero_start_and_one_polish());
   std::printf("%s: plan %.8g (%s), certificate %.8g\n", s.name.c_str(), plan.result.best.cost,
               plan.result.best_start.c_str(), kCertified);
   EXPECT_LE(plan.result.best.cost, (1.0 + kTarget) * kCertified);
@@ -145,17 +154,10 @@ TEST(StateGuess, CarriedThroughTheContinuationReachesTheCertificatesBasinOnRando
 TEST(HandoverShift, TakesThePolishToTheBestKnownOnRandom075) {
   constexpr double kBestKnown = 0.16156933644811936;
   const Scenario s = random_scenario(2011, 75);
-  ASSERT_EQ(s.actuators, ActuatorSet::kPneumaticOnly);
-  ASSERT_EQ(s.slack, SlackLaw::kHard);
+  ASSERT_TRUE(is_hard_pneumatic(s)) << "the suite's generator changed";
   const ModelPtr m = load_scenario_model(s);
-  EscapeOptions options;
-  options.co_contraction_levels = {};
-  options.straight_line_start = false;
+  EscapeOptions options = zero_start_and_one_polish();
   options.carried_line_start = false;
-  options.random_starts = 0;
-  options.cross_warm_starts = false;
-  options.polished_starts = 1;
-  options.polished_smooth_stages = 0;
   const PlanOutcome with = run_plan(s, m.get(), options);
   options.mode_polish.handover_shifts = false;
   const PlanOutcome without = run_plan(s, m.get(), options);
