@@ -14,16 +14,15 @@ namespace {
 using Row = engine::LinearStateRow<kStateDim>;
 using Solve = engine::AugmentedLagrangianResult<kStateDim, kControlDim>;
 
-// A run of knots [first, last] of one muscle whose modes to flip; lower priority first
-// (a handover shift: after every single-muscle move).
+// A run of knots [first, last] of one muscle whose modes to flip; lower priority first.
 struct FlipRun {
   int muscle = 0;
   int first = 0, last = 0;
   double priority = 0.0;
-  bool handover = false;
 };
 
-// A neighbour: one run flipped, or two (one per muscle) for a handover shift.
+// A neighbour: one run flipped, or two (one per muscle) for a handover shift, which
+// comes after every single-muscle move.
 struct Move {
   FlipRun run;
   std::optional<FlipRun> paired;
@@ -60,20 +59,6 @@ void add_pressed_runs(const Tried& t, double pressed, std::vector<FlipRun>* runs
   }
 }
 
-// Each switch moved one knot earlier and one later; the nearer the flipped knot's
-// margin is to zero, the more promising.
-void add_switch_shifts(const PlantParameters& p, const Tried& t, std::vector<FlipRun>* runs) {
-  const int N = static_cast<int>(t.schedule.size());
-  const std::vector<State>& states = t.solve.solve.plan.states;
-  for (int muscle = 0; muscle < 2; ++muscle) {
-    for (int k = 2; k < N; ++k) {
-      if (t.schedule[k][muscle] == t.schedule[k - 1][muscle]) continue;
-      runs->push_back({muscle, k - 1, k - 1, std::abs(string_margins(p, states[k - 1])[muscle])});
-      runs->push_back({muscle, k, k, std::abs(string_margins(p, states[k])[muscle])});
-    }
-  }
-}
-
 // The knots where muscle m's mode changes (k: knot k differs from knot k - 1).
 std::vector<int> switches(const TautSchedule& schedule, int m) {
   std::vector<int> at;
@@ -81,6 +66,18 @@ std::vector<int> switches(const TautSchedule& schedule, int m) {
     if (schedule[k][m] != schedule[k - 1][m]) at.push_back(k);
   }
   return at;
+}
+
+// Each switch moved one knot earlier and one later; the nearer the flipped knot's
+// margin is to zero, the more promising.
+void add_switch_shifts(const PlantParameters& p, const Tried& t, std::vector<FlipRun>* runs) {
+  const std::vector<State>& states = t.solve.solve.plan.states;
+  for (int muscle = 0; muscle < 2; ++muscle) {
+    for (int k : switches(t.schedule, muscle)) {
+      runs->push_back({muscle, k - 1, k - 1, std::abs(string_margins(p, states[k - 1])[muscle])});
+      runs->push_back({muscle, k, k, std::abs(string_margins(p, states[k])[muscle])});
+    }
+  }
 }
 
 int nearest(const std::vector<int>& knots, int k) {
@@ -99,8 +96,8 @@ void add_handover_shifts(const Tried& t, std::vector<Move>* moves) {
     for (int b : second) {
       if (nearest(second, a) != b && nearest(first, b) != a) continue;
       const double priority = std::abs(a - b);  // the closer the pair, the earlier
-      moves->push_back({{0, a - 1, a - 1, priority, true}, FlipRun{1, b - 1, b - 1, priority, true}});
-      moves->push_back({{0, a, a, priority, true}, FlipRun{1, b, b, priority, true}});
+      moves->push_back({{0, a - 1, a - 1, priority}, FlipRun{1, b - 1, b - 1, priority}});
+      moves->push_back({{0, a, a, priority}, FlipRun{1, b, b, priority}});
     }
   }
 }
@@ -113,7 +110,7 @@ std::vector<Move> neighbours(const PlantParameters& p, const Tried& t, const Sch
   for (const FlipRun& run : runs) moves.push_back({run, std::nullopt});
   if (options.handover_shifts) add_handover_shifts(t, &moves);
   std::stable_sort(moves.begin(), moves.end(), [](const Move& a, const Move& b) {
-    if (a.run.handover != b.run.handover) return b.run.handover;
+    if (a.paired.has_value() != b.paired.has_value()) return b.paired.has_value();
     return a.run.priority < b.run.priority;
   });
   return moves;
