@@ -34,15 +34,17 @@ set(HAS_WARNINGS -Wall -Wextra -Wpedantic -Werror)
 if(HAS_TSAN AND HAS_ASAN)
   message(FATAL_ERROR "HAS_TSAN and HAS_ASAN cannot be combined: use two build folders")
 endif()
+# -g1 (line tables and functions, no variables) is all a sanitizer's stack trace needs,
+# and compiles about a fifth faster than -g: the sanitizer builds are most of CI's time.
 if(HAS_TSAN)
-  add_compile_options(-fsanitize=thread -g -O1)
+  add_compile_options(-fsanitize=thread -g1 -O1)
   add_link_options(-fsanitize=thread)
 endif()
 # Every finding stops the program (-fno-sanitize-recover=all), so a test that meets
 # one fails; the LeakSanitizer suppressions (tests/lsan.supp) name only OSMesa's own.
 if(HAS_ASAN)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g -O1)
+                      -fno-omit-frame-pointer -g1 -O1)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 # Coverage for libFuzzer in every library; the harnesses link -fsanitize=fuzzer.
