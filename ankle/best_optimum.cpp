@@ -30,6 +30,7 @@ struct SmoothStage {
   double width = 0.0;
   double cost = INFINITY;  // under its own smooth law
   std::vector<Control> controls;
+  std::vector<State> states;  // its rollout under that law: a first schedule for the polish
 };
 
 struct Solved {
@@ -104,9 +105,9 @@ Solved solve_with_continuation(const DynamicsModel& prototype, const OptimalCont
       return solved;
     }
     controls = std::move(stage.plan.controls);
+    if (usable(stage)) last = {w, stage.cost, controls, std::move(stage.plan.states)};
     if (!start.carry_states) guess.clear();
-    else if (usable(stage)) guess = std::move(stage.plan.states);
-    if (usable(stage)) last = {w, stage.cost, controls};
+    else if (usable(stage)) guess = last.states;
     if (usable(stage) && kept_for_polish(options, w)) solved.smooth_stages.push_back(last);
   }
   // The last stage stands for the narrowest width when the law's own width cut the chain.
@@ -185,6 +186,7 @@ struct Candidate {
   std::string label;
   double cost = 0.0;
   std::vector<Control> controls;
+  std::vector<State> states;  // non-empty: the polish's first schedule is theirs, not the hard rollout's
 };
 
 // The requested set's finished starts, the best so far, and the anytime publication,
@@ -199,11 +201,12 @@ class Outcome {
     IlqgResult& r = solved.result;
     if (!fold_stop(r, &result_)) return;
     result_.starts.push_back({label, r.cost, solved.iterations, r.termination, std::move(solved.stages)});
-    if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls});
+    if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls, {}});
     for (SmoothStage& stage : solved.smooth_stages) {
       char suffix[48];
       std::snprintf(suffix, sizeof suffix, " (smooth %g)", stage.width);
-      smooth_candidates_[stage.width].push_back({index, label + suffix, stage.cost, std::move(stage.controls)});
+      smooth_candidates_[stage.width].push_back(
+          {index, label + suffix, stage.cost, std::move(stage.controls), std::move(stage.states)});
     }
     if (have_best_ && !beats(r, index, result_.best, best_index_)) return;
     // A tie taken for the listed order keeps the result independent of which thread
@@ -222,12 +225,20 @@ class Outcome {
   // The `count` cheapest finished starts under the requested law and the
   // `smooth_count` cheapest last smooth stages (under their own law), listed order
   // breaking ties, one per distinct cost: starts that converged to the same plan are
-  // polished once.
-  std::vector<Candidate> cheapest(std::size_t count, std::size_t smooth_count) {
+  // polished once. Each stage is polished from its hard-law rollout's schedule and,
+  // with `own_modes`, also from its own states' schedule (labelled "; own modes").
+  std::vector<Candidate> cheapest(std::size_t count, std::size_t smooth_count, bool own_modes) {
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<Candidate> chosen = take_cheapest(&candidates_, count);
     for (auto& [width, stages] : smooth_candidates_) {
-      for (Candidate& c : take_cheapest(&stages, smooth_count)) chosen.push_back(std::move(c));
+      for (Candidate& c : take_cheapest(&stages, smooth_count)) {
+        Candidate rolled = c;
+        rolled.states.clear();
+        chosen.push_back(std::move(rolled));
+        if (!own_modes || c.states.empty()) continue;
+        c.label.insert(c.label.size() - 1, "; own modes");
+        chosen.push_back(std::move(c));
+      }
     }
     return chosen;
   }
@@ -311,7 +322,13 @@ Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& r
   Solved solved;
   std::vector<Control> controls = candidate.controls;
   for (int round = 0; round < rounds; ++round) {
-    const SchedulePolishResult polished = polish_schedule(reference, problem, controls, options);
+    // An own-modes stage starts from its states' schedule, later rounds from the
+    // hard-law rollout of the finishing solve's plan.
+    const SchedulePolishResult polished =
+        round == 0 && !candidate.states.empty()
+            ? polish_schedule(reference, problem, controls, hard_schedule(reference.parameters(), candidate.states),
+                              options)
+            : polish_schedule(reference, problem, controls, options);
     IlqgResult r = solve_ilqg(*hard, problem, polished.controls, ilqg);
     solved.iterations += polished.iterations + r.iterations;
     if (round > 0 && !(usable(r) && r.cost < solved.result.cost * (1.0 - 1e-9))) break;
@@ -320,6 +337,21 @@ Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& r
     controls = solved.result.plan.controls;
   }
   return solved;
+}
+
+// The candidates without the own-modes stages whose states' schedule is their
+// controls' hard-law rollout's (the same polish as the stage's other candidate).
+std::vector<Candidate> distinct_first_schedules(const DynamicsModel& dynamics, const OptimalControlProblem& problem,
+                                                std::vector<Candidate> candidates) {
+  const std::optional<ReferencePlant> plant = dynamics.reference_plant();
+  if (!plant) return candidates;
+  AnalyticDynamics hard(plant->parameters, plant->scheme, plant->dt);
+  hard.set_slack(SlackLaw::kHard, 0.0);
+  std::erase_if(candidates, [&](const Candidate& c) {
+    return !c.states.empty() && hard_schedule(hard.parameters(), c.states) ==
+                                    hard_schedule(hard.parameters(), rollout(hard, problem.x0, c.controls));
+  });
+  return candidates;
 }
 
 // The last stage under the hard law: the cheapest distinct starts polished at once on
@@ -467,7 +499,9 @@ PlanResult finish_set(const DynamicsModel& dynamics, SlackLaw law, double width,
                       const std::vector<std::string>& listed, SetSearch& set) {
   const std::vector<Candidate> candidates =
       law == SlackLaw::kHard && options.mode_polish.enabled
-          ? set.outcome->cheapest(options.polished_starts, options.polished_smooth_stages)
+          ? distinct_first_schedules(dynamics, set.problem,
+                                     set.outcome->cheapest(options.polished_starts, options.polished_smooth_stages,
+                                                           options.polish_stages_from_own_modes))
           : std::vector<Candidate>{};
   PlanResult result = set.outcome->take();
   std::vector<StartReport> ordered;

@@ -75,6 +75,10 @@ struct EscapeOptions {
   // stages end at 0.005, whose basins the narrower widths can leave).
   int polished_smooth_stages = 3;
   std::vector<double> polished_stage_widths = {0.005};
+  // ... each also from its own states' schedule when that differs from the rollout's:
+  // the hard-law rollout of a smooth stage's controls can leave the stage's basin
+  // (random-2011-171 and -063, docs/optimality.md).
+  bool polish_stages_from_own_modes = true;
   // Polishes per candidate: after the first, the finishing solve's plan is polished
   // again while that lowers the cost.
   int polish_rounds = 3;
@@ -90,9 +94,12 @@ struct EscapeOptions {
 };
 
 // The most mode polishes a hard-law plan runs: the cheapest plans, and the cheapest
-// smooth stages at each width of polished_stage_widths and at the last stage.
+// smooth stages at each width of polished_stage_widths and at the last stage (each
+// twice with polish_stages_from_own_modes).
 inline int max_polishes(const EscapeOptions& o) {
-  return o.polished_starts + o.polished_smooth_stages * (static_cast<int>(o.polished_stage_widths.size()) + 1);
+  const int per_stage = o.polish_stages_from_own_modes ? 2 : 1;
+  return o.polished_starts +
+         per_stage * o.polished_smooth_stages * (static_cast<int>(o.polished_stage_widths.size()) + 1);
 }
 
 using engine::StartReport;

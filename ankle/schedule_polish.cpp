@@ -5,6 +5,8 @@
 #include <cmath>
 #include <optional>
 #include <set>
+#include <stdexcept>
+#include <string>
 
 #include "ankle/ilqg.h"
 
@@ -216,8 +218,21 @@ std::vector<Row> schedule_rows(const PlantParameters& p, const TautSchedule& sch
 
 SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
                                      const std::vector<Control>& controls, const SchedulePolishOptions& options) {
+  AnalyticDynamics law = hard;
+  law.set_slack(SlackLaw::kHard, 0.0);
+  return polish_schedule(hard, problem, controls, hard_schedule(hard.parameters(), rollout(law, problem.x0, controls)),
+                         options);
+}
+
+SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
+                                     const std::vector<Control>& controls, const TautSchedule& first,
+                                     const SchedulePolishOptions& options) {
+  if (first.size() != controls.size()) {
+    throw std::invalid_argument("polish_schedule: the first schedule has " + std::to_string(first.size()) +
+                                " knots, the controls " + std::to_string(controls.size()));
+  }
   Polisher polisher(hard, problem, controls, options);
-  Tried incumbent = polisher.solve(hard_schedule(polisher.plant(), polisher.hard_rollout(controls)), controls, true);
+  Tried incumbent = polisher.solve(first, controls, true);
   std::set<TautSchedule> visited = {incumbent.schedule};
   int kept = 0;
   bool moved = true;

@@ -87,6 +87,13 @@ SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const Optimal
                                      const std::vector<Control>& controls,
                                      const SchedulePolishOptions& options = {});
 
+// The same from a given first schedule (N entries) instead of the hard-law rollout's:
+// a smooth stage's controls re-rolled under the hard law can leave the basin the stage
+// found, while its own states' schedule keeps it.
+SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
+                                     const std::vector<Control>& controls, const TautSchedule& first,
+                                     const SchedulePolishOptions& options = {});
+
 // The baseline it was measured against: mode iteration without rows. Solve under the
 // plan's own schedule, re-roll under the hard law, take that rollout's schedule,
 // repeat while the cost falls (at most max_solves solves).

@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -203,6 +205,38 @@ TEST(SchedulePolish, IsNeverDearerThanItsInputAndReportsItsHardLawCost) {
   }
 }
 
+// A given first schedule: the controls' own hard-law rollout schedule reproduces the
+// polish that derives it (same solves, same iterations, same cost), another schedule
+// takes another path and is still never dearer than the controls, and a schedule of
+// the wrong length is refused by name instead of read past its end.
+TEST(SchedulePolish, StartsFromAGivenFirstSchedule) {
+  const AnalyticDynamics hard = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  const OptimalControlProblem problem = test::paper_problem(kCase1, ActuatorSet::kPneumaticOnly);
+  const std::vector<Control> controls(test::kHorizon, Control(0.45, 0.15, 0.0));
+  SchedulePolishOptions options;
+  options.max_solves = 4;
+  AnalyticDynamics rolled = hard;
+  const TautSchedule own = hard_schedule(hard.parameters(), rollout(rolled, problem.x0, controls));
+  const SchedulePolishResult derived = polish_schedule(hard, problem, controls, options);
+  const SchedulePolishResult given = polish_schedule(hard, problem, controls, own, options);
+  EXPECT_EQ(given.cost, derived.cost);
+  EXPECT_EQ(given.solves, derived.solves);
+  EXPECT_EQ(given.iterations, derived.iterations);
+  const TautSchedule all_taut(test::kHorizon, {true, true});
+  ASSERT_NE(all_taut, own) << "the controls must leave a string slack somewhere";
+  const SchedulePolishResult other = polish_schedule(hard, problem, controls, all_taut, options);
+  EXPECT_NE(other.iterations, derived.iterations);
+  EXPECT_LE(other.cost, other.given_cost);
+  EXPECT_EQ(other.given_cost, derived.given_cost);
+  const TautSchedule one_short(test::kHorizon - 1, {true, true});
+  try {
+    polish_schedule(hard, problem, controls, one_short, options);
+    ADD_FAILURE() << "a schedule one knot short was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("first schedule"), std::string::npos) << e.what();
+  }
+}
+
 // Case 2, pneumatic only, default Wu: the search without the polish stops at 0.0262215,
 // 0.94 % above the certificate's best, 0.0259777 (docs/certificate.md: IPOPT's own
 // mode-schedule polish, which moves one switch of muscle 1 by one knot). The planner's
@@ -239,7 +273,8 @@ TEST(SchedulePolish, IsPlanBestsLastStageUnderTheHardLaw) {
   std::set<std::string> sources;
   for (auto it = polished; it != r.starts.end(); ++it) {
     EXPECT_EQ(it->label.rfind("mode polish of ", 0), 0u) << "the polishes come last: " << it->label;
-    // "<start>" (its plan under the hard law) or "<start> (smooth W)" (its stage at width W)
+    // "<start>" (its plan under the hard law), "<start> (smooth W)" (its stage at width W)
+    // or "<start> (smooth W; own modes)" (that stage from its own states' schedule)
     const std::string polished_plan = it->label.substr(std::string("mode polish of ").size());
     EXPECT_TRUE(sources.insert(polished_plan).second) << "polished twice: " << polished_plan;
     const std::string source = polished_plan.substr(0, polished_plan.find(" (smooth "));
@@ -255,6 +290,20 @@ TEST(SchedulePolish, IsPlanBestsLastStageUnderTheHardLaw) {
       return s.label.size() > width.size() && s.label.compare(s.label.size() - width.size(), width.size(), width) == 0;
     })) << "no stage polished at" << width;
   }
+  // A stage polished from its own modes follows the same stage polished from its
+  // hard-law rollout (here some stages' own schedules differ from their rollouts'). Its
+  // first fixed-schedule solve is under another schedule, so its iterations differ: the
+  // same count would be the same polish twice (a stage whose states were lost).
+  const std::string own = "; own modes)";
+  int own_modes = 0;
+  for (auto it = polished; it != r.starts.end(); ++it) {
+    if (!it->label.ends_with(own)) continue;
+    ++own_modes;
+    ASSERT_NE(it, polished);
+    EXPECT_EQ(std::prev(it)->label, it->label.substr(0, it->label.size() - own.size()) + ")");
+    EXPECT_NE(std::prev(it)->iterations, it->iterations) << it->label;
+  }
+  EXPECT_GE(own_modes, 1);
   EXPECT_LE(r.best.cost, 0.0259777 * 1.001);
   AnalyticDynamics fresh = test::analytic_dynamics(SlackLaw::kHard, 0.01);
   const std::vector<State> replay = rollout(fresh, problem.x0, r.best.plan.controls);
