@@ -232,9 +232,7 @@ class Outcome {
     std::vector<Candidate> chosen = take_cheapest(&candidates_, count);
     for (auto& [width, stages] : smooth_candidates_) {
       for (Candidate& c : take_cheapest(&stages, smooth_count)) {
-        Candidate rolled = c;
-        rolled.states.clear();
-        chosen.push_back(std::move(rolled));
+        chosen.push_back({c.index, c.label, c.cost, c.controls, {}});
         if (!own_modes || c.states.empty()) continue;
         c.label.insert(c.label.size() - 1, "; own modes");
         chosen.push_back(std::move(c));
@@ -341,11 +339,9 @@ Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& r
 
 // The candidates without the own-modes stages whose states' schedule is their
 // controls' hard-law rollout's (the same polish as the stage's other candidate).
-std::vector<Candidate> distinct_first_schedules(const DynamicsModel& dynamics, const OptimalControlProblem& problem,
+std::vector<Candidate> distinct_first_schedules(const AnalyticDynamics& reference, const OptimalControlProblem& problem,
                                                 std::vector<Candidate> candidates) {
-  const std::optional<ReferencePlant> plant = dynamics.reference_plant();
-  if (!plant) return candidates;
-  AnalyticDynamics hard(plant->parameters, plant->scheme, plant->dt);
+  AnalyticDynamics hard = reference;
   hard.set_slack(SlackLaw::kHard, 0.0);
   std::erase_if(candidates, [&](const Candidate& c) {
     return !c.states.empty() && hard_schedule(hard.parameters(), c.states) ==
@@ -359,11 +355,12 @@ std::vector<Candidate> distinct_first_schedules(const DynamicsModel& dynamics, c
 // "mode polish of <start>" and kept only when cheaper than the best so far. Back-ends
 // without a reference model are not polished.
 void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem& problem,
-                     const std::vector<Candidate>& candidates, const EscapeOptions& options,
+                     std::vector<Candidate> chosen, const EscapeOptions& options,
                      const PlanHooks& hooks, ThreadPool& pool, Clock::time_point start, PlanResult* result) {
   const std::optional<ReferencePlant> plant = dynamics.reference_plant();
-  if (!plant || candidates.empty() || result->cancelled || result->budget_exhausted || !usable(result->best)) return;
+  if (!plant || chosen.empty() || result->cancelled || result->budget_exhausted || !usable(result->best)) return;
   const AnalyticDynamics reference(plant->parameters, plant->scheme, plant->dt);
+  const std::vector<Candidate> candidates = distinct_first_schedules(reference, problem, std::move(chosen));
   std::vector<Solved> polished(candidates.size());
   std::mutex mutex;  // the anytime publication of a polish that beats the best so far
   double published = result->best.cost;
@@ -497,11 +494,10 @@ void finish_smooth(const DynamicsModel& dynamics, const OptimalControlProblem& p
 PlanResult finish_set(const DynamicsModel& dynamics, SlackLaw law, double width, const EscapeOptions& options,
                       const PlanHooks& hooks, ThreadPool& pool, Clock::time_point start,
                       const std::vector<std::string>& listed, SetSearch& set) {
-  const std::vector<Candidate> candidates =
+  std::vector<Candidate> candidates =
       law == SlackLaw::kHard && options.mode_polish.enabled
-          ? distinct_first_schedules(dynamics, set.problem,
-                                     set.outcome->cheapest(options.polished_starts, options.polished_smooth_stages,
-                                                           options.polish_stages_from_own_modes))
+          ? set.outcome->cheapest(options.polished_starts, options.polished_smooth_stages,
+                                  options.polish_stages_from_own_modes)
           : std::vector<Candidate>{};
   PlanResult result = set.outcome->take();
   std::vector<StartReport> ordered;
@@ -510,7 +506,7 @@ PlanResult finish_set(const DynamicsModel& dynamics, SlackLaw law, double width,
   }
   result.starts = std::move(ordered);
   if (!candidates.empty()) {
-    polish_cheapest(dynamics, set.problem, candidates, options, hooks, pool, start, &result);
+    polish_cheapest(dynamics, set.problem, std::move(candidates), options, hooks, pool, start, &result);
     result.total_ms = ms_since(start);
   }
   if (law != SlackLaw::kHard) finish_smooth(dynamics, set.problem, law, width, options, hooks, start, &result);
