@@ -35,7 +35,8 @@ if(HAS_TSAN AND HAS_ASAN)
   message(FATAL_ERROR "HAS_TSAN and HAS_ASAN cannot be combined: use two build folders")
 endif()
 # -g1 (line tables and functions, no variables) is all a sanitizer's stack trace needs,
-# and compiles about a fifth faster than -g: the sanitizer builds are most of CI's time.
+# and compiled 16 to 37 % faster than -g in three of four units measured (docs/testing.md):
+# the sanitizer builds are most of CI's time.
 if(HAS_TSAN)
   add_compile_options(-fsanitize=thread -g1 -O1)
   add_link_options(-fsanitize=thread)
