@@ -39,6 +39,11 @@ MuscleForce muscle_force(const PlantParameters& p, int muscle, double pressure, 
           -curve.force * flag.dh_dmargin, flag.h};
 }
 
+double muscle_tension(const PlantParameters& p, int muscle, double pressure, double length) {
+  const double force = muscle_curve(p, pressure).force;
+  return string_flag(p, muscle, string_margin(p, pressure, length)).h * force;
+}
+
 double slack_flag_curvature(SlackLaw law, double width, double margin) {
   if (law != SlackLaw::kSmooth) return 0.0;
   const double h = slack_flag(law, width, margin).h;

@@ -37,6 +37,8 @@ struct MuscleForce {
   double h;
 };
 MuscleForce muscle_force(const PlantParameters& p, int muscle, double pressure, double length);
+// muscle_force(...).force alone, to the bit: a rollout's step needs no partials.
+double muscle_tension(const PlantParameters& p, int muscle, double pressure, double length);
 
 // Second derivatives, for the exact Hessians of model/step_second_derivatives.h.
 // d2h/dmargin2: 0 for the hard and given flags (off the kink), h (1 - h)(1 - 2h) / width^2

@@ -14,13 +14,19 @@ struct TorqueTerms {
   JointTorques parts;
 };
 
+// Eq. (5) with the optional limit: ki i, or +-tau_m_max past it.
+double motor_torque(const PlantParameters& p, double current, bool* saturated) {
+  const double raw = p.ki * current;
+  *saturated = std::abs(raw) > p.tau_m_max;
+  return *saturated ? std::copysign(p.tau_m_max, raw) : raw;
+}
+
 TorqueTerms torque_terms(const PlantParameters& p, const State& x) {
   // Muscle 1 wraps the side whose string lengthens with +theta, muscle 2 the other.
   const MuscleForce f1 = muscle_force(p, 0, x[kP1], p.r * x[kTheta]);
   const MuscleForce f2 = muscle_force(p, 1, x[kP2], -p.r * x[kTheta]);
-  const double motor_raw = p.ki * x[kCurrent];
-  const bool motor_saturated = std::abs(motor_raw) > p.tau_m_max;
-  const double tau_m = motor_saturated ? std::copysign(p.tau_m_max, motor_raw) : motor_raw;
+  bool motor_saturated = false;
+  const double tau_m = motor_torque(p, x[kCurrent], &motor_saturated);
 
   TorqueTerms t;
   t.parts = {p.r * (f1.force - f2.force), tau_m, f1.h, f2.h};
@@ -31,6 +37,14 @@ TorqueTerms torque_terms(const PlantParameters& p, const State& x) {
   t.dtau_dx[kP2] = -p.r * f2.dforce_dP;
   t.dtau_dx[kCurrent] = motor_saturated ? 0.0 : p.ki;
   return t;
+}
+
+// torque_terms(p, x).tau alone, to the bit: the rollout's step needs no gradient.
+double joint_torque(const PlantParameters& p, const State& x) {
+  const double f1 = muscle_tension(p, 0, x[kP1], p.r * x[kTheta]);
+  const double f2 = muscle_tension(p, 1, x[kP2], -p.r * x[kTheta]);
+  bool motor_saturated = false;
+  return p.r * (f1 - f2) + motor_torque(p, x[kCurrent], &motor_saturated);
 }
 
 // The activation rates of eqs. (1) and (4): rows P1, P2, i of f.
@@ -61,14 +75,15 @@ State mujoco_euler_step(const PlantParameters& p, double dt, const State& x, con
   StateMatrix fx = StateMatrix::Zero();
   ControlMatrix fu = ControlMatrix::Zero();
   activation_rates(p, x, u, &rates, &fx, &fu);
-  const TorqueTerms t = torque_terms(p, x);
+  const bool need_jacobians = A || B;
+  const TorqueTerms t = need_jacobians ? torque_terms(p, x) : TorqueTerms{joint_torque(p, x), {}, {}};
   const double inertia = p.I + dt * p.mu;  // implicit damping
   const double accel = (t.tau - p.mu * x[kOmega] - gravity_torque(p, x[kTheta])) / inertia;
 
   State next = x + dt * rates;
   next[kOmega] = x[kOmega] + dt * accel;
   next[kTheta] = x[kTheta] + dt * next[kOmega];
-  if (A || B) {
+  if (need_jacobians) {
     Eigen::Matrix<double, 1, kStateDim> daccel = t.dtau_dx / inertia;
     daccel[kTheta] -= p.m * p.g * p.s * std::cos(x[kTheta]) / inertia;
     daccel[kOmega] -= p.mu / inertia;
@@ -104,16 +119,18 @@ State continuous_dynamics(const PlantParameters& p, const State& x, const Contro
   if (fx) fx->setZero();
   if (fu) fu->setZero();
   activation_rates(p, x, u, &f, fx, fu);
-  const TorqueTerms t = torque_terms(p, x);
   // Eq. (6): I theta'' = -mu theta' - m g s sin(theta) + tau.
   f[kTheta] = x[kOmega];
-  f[kOmega] = (t.tau - p.mu * x[kOmega] - gravity_torque(p, x[kTheta])) / p.I;
-  if (fx) {
-    (*fx)(kTheta, kOmega) = 1.0;
-    fx->row(kOmega) = t.dtau_dx / p.I;
-    (*fx)(kOmega, kTheta) -= p.m * p.g * p.s * std::cos(x[kTheta]) / p.I;
-    (*fx)(kOmega, kOmega) -= p.mu / p.I;
+  if (!fx) {
+    f[kOmega] = (joint_torque(p, x) - p.mu * x[kOmega] - gravity_torque(p, x[kTheta])) / p.I;
+    return f;
   }
+  const TorqueTerms t = torque_terms(p, x);
+  f[kOmega] = (t.tau - p.mu * x[kOmega] - gravity_torque(p, x[kTheta])) / p.I;
+  (*fx)(kTheta, kOmega) = 1.0;
+  fx->row(kOmega) = t.dtau_dx / p.I;
+  (*fx)(kOmega, kTheta) -= p.m * p.g * p.s * std::cos(x[kTheta]) / p.I;
+  (*fx)(kOmega, kOmega) -= p.mu / p.I;
   return f;
 }
 
