@@ -7,8 +7,9 @@
 #include <array>
 #include <type_traits>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
+
+#include "engine/cholesky.h"
 
 namespace has::engine {
 
@@ -34,7 +35,7 @@ struct BoxQpResult {
   int iterations = 0;  // projected-Newton iterations; 0 when the Newton point is inside
   // Cholesky factor of restrict_to_free(H, free), unless status is kNotPositiveDefinite:
   // the backward pass forms the feedback gains with it instead of factorising again.
-  Eigen::LLT<BoxHessian<N>> factor;
+  CholeskyFactor<N> factor;
   BoxMask<N> factor_free{};  // the free set `factor` belongs to (== free when valid)
 };
 
@@ -58,7 +59,7 @@ BoxHessian<N> restrict_to_free(const BoxHessian<N>& H, const std::type_identity_
 // matrix with N rows). Eigen's LLT::solve takes an out-of-line path per call: as the
 // backward pass's gain solve it was a quarter of an MPC re-plan (docs/benchmarks.md).
 template <int N, typename Rhs>
-void solve_with_factor(const Eigen::LLT<BoxHessian<N>>& factor, Rhs* rhs);
+void solve_with_factor(const CholeskyFactor<N>& factor, Rhs* rhs);
 
 }  // namespace has::engine
 

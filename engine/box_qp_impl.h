@@ -50,8 +50,8 @@ bool interior_newton_point(const BoxHessian<N>& H, const BoxVector<N>& g, const 
                            const BoxVector<N>& upper, BoxQpResult<N>* result) {
   BoxMask<N> movable{};
   for (int k = 0; k < N; ++k) movable[k] = lower[k] < upper[k];
-  result->factor.compute(restrict_to_free<N>(H, movable));
-  if (result->factor.info() != Eigen::Success) return false;
+  cholesky<N>(restrict_to_free<N>(H, movable), &result->factor);
+  if (!result->factor.ok) return false;
   BoxVector<N> pinned = BoxVector<N>::Zero();
   for (int k = 0; k < N; ++k) if (!movable[k]) pinned[k] = lower[k];
   BoxVector<N> x = zero_fixed<N>(-(g + H * pinned), movable);
@@ -67,8 +67,8 @@ bool interior_newton_point(const BoxHessian<N>& H, const BoxVector<N>& g, const 
 }  // namespace box_qp_detail
 
 template <int N, typename Rhs>
-void solve_with_factor(const Eigen::LLT<BoxHessian<N>>& factor, Rhs* rhs) {
-  const BoxHessian<N>& L = factor.matrixLLT();  // L in the lower triangle
+void solve_with_factor(const CholeskyFactor<N>& factor, Rhs* rhs) {
+  const BoxHessian<N>& L = factor.L;  // L in the lower triangle
   Rhs& X = *rhs;
   const int n = static_cast<int>(L.rows());
   for (int c = 0; c < X.cols(); ++c) {
@@ -112,9 +112,9 @@ BoxQpResult<N> solve_box_qp(const BoxHessian<N>& H, const std::type_identity_t<B
     const BoxVector<N> free_grad = zero_fixed<N>(grad, result.free);
     if (free_grad.norm() < kGradientTolerance) break;
 
-    result.factor.compute(restrict_to_free<N>(H, result.free));
+    cholesky<N>(restrict_to_free<N>(H, result.free), &result.factor);
     result.factor_free = result.free;
-    if (result.factor.info() != Eigen::Success) {
+    if (!result.factor.ok) {
       result.status = BoxQpStatus::kNotPositiveDefinite;
       break;
     }
@@ -141,9 +141,9 @@ BoxQpResult<N> solve_box_qp(const BoxHessian<N>& H, const std::type_identity_t<B
   result.x = x;
   // The factor must be the final free block's (the loop can stop before factoring it).
   if (result.status != BoxQpStatus::kNotPositiveDefinite && result.factor_free != result.free) {
-    result.factor.compute(restrict_to_free<N>(H, result.free));
+    cholesky<N>(restrict_to_free<N>(H, result.free), &result.factor);
     result.factor_free = result.free;
-    if (result.factor.info() != Eigen::Success) result.status = BoxQpStatus::kNotPositiveDefinite;
+    if (!result.factor.ok) result.status = BoxQpStatus::kNotPositiveDefinite;
   }
   return result;
 }

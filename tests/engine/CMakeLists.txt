@@ -2,6 +2,7 @@
 # strategy, feedback under model mismatch, and the paper's findings under our model.
 has_add_test(test_engine
   test_box_qp.cpp
+  test_cholesky.cpp
   test_ilqg.cpp
   test_optimality.cpp
   test_backends.cpp

@@ -11,6 +11,8 @@
 #include <optional>
 #include <random>
 
+#include <Eigen/Cholesky>
+
 #include "engine/box_qp.h"
 #include "model/plant_types.h"
 
@@ -232,8 +234,9 @@ TEST(BoxQp, SolveWithFactorMatchesAnIndependentSolveOfTheFreeBlock) {
     ControlMask free{};
     for (int k = 0; k < kControlDim; ++k) free[k] = ((trial >> k) & 1) == 0;
     const ControlHessian R = restrict_to_free(p.H, free);
-    const Eigen::LLT<ControlHessian> factor(R);
-    ASSERT_EQ(factor.info(), Eigen::Success);
+    engine::CholeskyFactor<kControlDim> factor;
+    engine::cholesky<kControlDim>(R, &factor);
+    ASSERT_TRUE(factor.ok);
     Eigen::Matrix<double, kControlDim, 5> rhs;
     for (int i = 0; i < kControlDim; ++i)
       for (int j = 0; j < 5; ++j) rhs(i, j) = free[i] ? 2.5 * normal(rng) : 0.0;
