@@ -51,6 +51,7 @@ bool interior_newton_point(const BoxHessian<N>& H, const BoxVector<N>& g, const 
   BoxMask<N> movable{};
   for (int k = 0; k < N; ++k) movable[k] = lower[k] < upper[k];
   cholesky<N>(restrict_to_free<N>(H, movable), &result->factor);
+  result->factor_free = movable;  // kept by projected Newton if its free set is this one
   if (!result->factor.ok) return false;
   BoxVector<N> pinned = BoxVector<N>::Zero();
   for (int k = 0; k < N; ++k) if (!movable[k]) pinned[k] = lower[k];
@@ -60,8 +61,17 @@ bool interior_newton_point(const BoxHessian<N>& H, const BoxVector<N>& g, const 
   if ((x.array() < lower.array()).any() || (x.array() > upper.array()).any()) return false;
   result->x = x;
   result->free = movable;
-  result->factor_free = movable;
   return true;
+}
+
+// The factor of H's block for `free`: the one already held when it was made for this
+// free set (the same input gives the same factor; projected Newton seldom changes its
+// free set once it has found it), else a new one.
+template <int N>
+void refactor_if_stale(const BoxHessian<N>& H, const BoxMask<N>& free, BoxQpResult<N>* result) {
+  if (result->factor.ok && result->factor_free == free) return;
+  cholesky<N>(restrict_to_free<N>(H, free), &result->factor);
+  result->factor_free = free;
 }
 
 }  // namespace box_qp_detail
@@ -112,8 +122,7 @@ BoxQpResult<N> solve_box_qp(const BoxHessian<N>& H, const std::type_identity_t<B
     const BoxVector<N> free_grad = zero_fixed<N>(grad, result.free);
     if (free_grad.norm() < kGradientTolerance) break;
 
-    cholesky<N>(restrict_to_free<N>(H, result.free), &result.factor);
-    result.factor_free = result.free;
+    refactor_if_stale<N>(H, result.free, &result);
     if (!result.factor.ok) {
       result.status = BoxQpStatus::kNotPositiveDefinite;
       break;
@@ -140,9 +149,8 @@ BoxQpResult<N> solve_box_qp(const BoxHessian<N>& H, const std::type_identity_t<B
   if (result.iterations == kMaxIterations) result.status = BoxQpStatus::kMaxIterations;
   result.x = x;
   // The factor must be the final free block's (the loop can stop before factoring it).
-  if (result.status != BoxQpStatus::kNotPositiveDefinite && result.factor_free != result.free) {
-    cholesky<N>(restrict_to_free<N>(H, result.free), &result.factor);
-    result.factor_free = result.free;
+  if (result.status != BoxQpStatus::kNotPositiveDefinite) {
+    refactor_if_stale<N>(H, result.free, &result);
     if (!result.factor.ok) result.status = BoxQpStatus::kNotPositiveDefinite;
   }
   return result;

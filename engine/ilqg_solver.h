@@ -159,9 +159,10 @@ bool IlqgSolver<NX, NU>::backward_pass(ExpectedDecrease* expected) {
     }
     if (l_k.cross_terms) Qux += l_k.lux;
     // Regularised on the state side (V_xx + mu I), so the step shrinks evenly in all
-    // directions: Q~uu = Quu + mu B'B, Q~ux = Qux + mu B'A.
-    const ControlHessian Quu_reg = Quu + mu_ * (B.transpose() * B);
-    const FeedbackGain Qux_reg = Qux + mu_ * (B.transpose() * A);
+    // directions: Q~uu = Quu + mu B'B, Q~ux = Qux + mu B'A (nothing to add at mu = 0,
+    // where converging solves spend most passes).
+    const ControlHessian Quu_reg = mu_ == 0.0 ? Quu : ControlHessian(Quu + mu_ * (B.transpose() * B));
+    const FeedbackGain Qux_reg = mu_ == 0.0 ? Qux : FeedbackGain(Qux + mu_ * (B.transpose() * A));
 
     // A previous failed pass may have left a non-finite warm start.
     const Control warm = feedforward_[k].allFinite() ? feedforward_[k] : Control::Zero();
