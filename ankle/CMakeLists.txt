@@ -11,6 +11,7 @@ add_library(has_ankle STATIC
   problem.cpp
   scheduled_dynamics.cpp
   schedule_polish.cpp
+  polish_memo.cpp
   trajectory.cpp)
 target_include_directories(has_ankle PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(has_ankle PUBLIC has_engine has_model)

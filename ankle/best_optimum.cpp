@@ -310,7 +310,8 @@ PlanResult single_start(const DynamicsModel& dynamics, const OptimalControlProbl
 // (at most `rounds` polishes).
 Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& reference,
                         const OptimalControlProblem& problem, const Candidate& candidate,
-                        const SchedulePolishOptions& polish, int rounds, const IlqgOptions& ilqg) {
+                        const SchedulePolishOptions& polish, int rounds, const IlqgOptions& ilqg,
+                        PolishMemo* memo) {
   SchedulePolishOptions options = polish;
   options.solve.ilqg.deadline = ilqg.deadline;
   options.solve.ilqg.cancel = ilqg.cancel;
@@ -325,8 +326,8 @@ Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& r
     const SchedulePolishResult polished =
         round == 0 && !candidate.states.empty()
             ? polish_schedule(reference, problem, controls, hard_schedule(reference.parameters(), candidate.states),
-                              options)
-            : polish_schedule(reference, problem, controls, options);
+                              options, memo)
+            : polish_schedule(reference, problem, controls, options, memo);
     IlqgResult r = solve_ilqg(*hard, problem, polished.controls, ilqg);
     solved.iterations += polished.iterations + r.iterations;
     if (round > 0 && !(usable(r) && r.cost < solved.result.cost * (1.0 - 1e-9))) break;
@@ -361,6 +362,8 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
   if (!plant || chosen.empty() || result->cancelled || result->budget_exhausted || !usable(result->best)) return;
   const AnalyticDynamics reference(plant->parameters, plant->scheme, plant->dt);
   const std::vector<Candidate> candidates = distinct_first_schedules(reference, problem, std::move(chosen));
+  PolishMemo memo(reference, problem);
+  PolishMemo* const shared = options.share_polish_solves ? &memo : nullptr;
   std::vector<Solved> polished(candidates.size());
   std::mutex mutex;  // the anytime publication of a polish that beats the best so far
   double published = result->best.cost;
@@ -370,7 +373,7 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
       group.run([&, k] {
         const std::string label = "mode polish of " + candidates[k].label;
         polished[k] = polish_candidate(dynamics, reference, problem, candidates[k], options.mode_polish,
-                                       options.polish_rounds, with_hooks(options, hooks, start, label));
+                                       options.polish_rounds, with_hooks(options, hooks, start, label), shared);
         const IlqgResult& r = polished[k].result;
         std::lock_guard<std::mutex> lock(mutex);
         if (!hooks.on_improvement || !usable(r) || !(r.cost < published)) return;

@@ -82,6 +82,10 @@ struct EscapeOptions {
   // Polishes per candidate: after the first, the finishing solve's plan is polished
   // again while that lowers the cost.
   int polish_rounds = 3;
+  // The candidates' polishes share one memo of their fixed-schedule solves
+  // (ankle/polish_memo.h): a solve met again is looked up, not redone. The plan is the
+  // same to the bit either way; false only to measure what it saves.
+  bool share_polish_solves = true;
   // Under a smooth law, where no mode polish follows, the best plan is solved on from
   // its controls for at most this many iterations (0: not), with the cost test that
   // also needs the full step's model to see convergence

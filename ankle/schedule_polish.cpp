@@ -138,8 +138,8 @@ bool stopped(const IlqgResult& r) {
 class Polisher {
  public:
   Polisher(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
-           const std::vector<Control>& controls, const SchedulePolishOptions& options)
-      : hard_(hard), problem_(problem), options_(options), begin_(std::chrono::steady_clock::now()) {
+           const std::vector<Control>& controls, const SchedulePolishOptions& options, PolishMemo* memo)
+      : hard_(hard), problem_(problem), options_(options), memo_(memo), begin_(std::chrono::steady_clock::now()) {
     hard_.set_slack(SlackLaw::kHard, 0.0);
     result_.controls = controls;
     result_.given_cost = result_.cost = hard_cost(hard_, problem_, controls);
@@ -148,26 +148,41 @@ class Polisher {
   const PlantParameters& plant() const { return hard_.parameters(); }
   bool budget_left() const { return result_.solves < options_.max_solves && !stop_; }
 
-  // Solves `schedule` from `controls`, with or without the rows; keeps the cheapest.
+  // Solves `schedule` from `controls`, with or without the rows (or finds the answer
+  // in the memo: a repeat counts as a solve, so the budget runs out where it would);
+  // keeps the cheapest.
   Tried solve(const TautSchedule& schedule, const std::vector<Control>& controls, bool rows) {
     Tried t{schedule, {}, INFINITY};
-    ScheduledDynamics scheduled(hard_.parameters(), hard_.scheme(), hard_.dt(), schedule);
-    engine::AugmentedLagrangianOptions o = options_.solve;
-    o.violation_tolerance = 0.1 * options_.margin;
-    if (!rows) o.max_outer_iterations = 1;
-    t.solve = engine::solve_augmented_lagrangian(
-        scheduled, problem_.engine_problem(), rows ? schedule_rows(plant(), schedule, options_.margin) : std::vector<Row>{},
-        controls, o);
     ++result_.solves;
+    if (const std::shared_ptr<const PolishSolve> known = memo_ ? memo_->find(schedule, controls, rows) : nullptr) {
+      t.solve = known->solve;
+      t.cost = known->cost;
+      ++result_.repeats;
+    } else {
+      solve_anew(rows, controls, &t);
+      if (memo_ && !stopped(t.solve.solve)) {
+        memo_->insert(schedule, controls, rows, std::make_shared<const PolishSolve>(PolishSolve{t.solve, t.cost}));
+      }
+    }
     result_.iterations += t.solve.inner_iterations;
     stop_ |= stopped(t.solve.solve);
-    t.cost = hard_cost(hard_, problem_, t.solve.solve.plan.controls);
-    if (!std::isfinite(t.cost)) t.cost = INFINITY;
     if (t.cost < result_.cost) {
       result_.cost = t.cost;
       result_.controls = t.solve.solve.plan.controls;
     }
     return t;
+  }
+
+  void solve_anew(bool rows, const std::vector<Control>& controls, Tried* t) {
+    ScheduledDynamics scheduled(hard_.parameters(), hard_.scheme(), hard_.dt(), t->schedule);
+    engine::AugmentedLagrangianOptions o = options_.solve;
+    o.violation_tolerance = 0.1 * options_.margin;
+    if (!rows) o.max_outer_iterations = 1;
+    t->solve = engine::solve_augmented_lagrangian(
+        scheduled, problem_.engine_problem(),
+        rows ? schedule_rows(plant(), t->schedule, options_.margin) : std::vector<Row>{}, controls, o);
+    t->cost = hard_cost(hard_, problem_, t->solve.solve.plan.controls);
+    if (!std::isfinite(t->cost)) t->cost = INFINITY;
   }
 
   std::vector<State> hard_rollout(const std::vector<Control>& controls) {
@@ -184,6 +199,7 @@ class Polisher {
   AnalyticDynamics hard_;
   const OptimalControlProblem& problem_;
   const SchedulePolishOptions& options_;
+  PolishMemo* const memo_;  // or null
   const std::chrono::steady_clock::time_point begin_;
   SchedulePolishResult result_;
   bool stop_ = false;
@@ -217,21 +233,25 @@ std::vector<Row> schedule_rows(const PlantParameters& p, const TautSchedule& sch
 }
 
 SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
-                                     const std::vector<Control>& controls, const SchedulePolishOptions& options) {
+                                     const std::vector<Control>& controls, const SchedulePolishOptions& options,
+                                     PolishMemo* memo) {
   AnalyticDynamics law = hard;
   law.set_slack(SlackLaw::kHard, 0.0);
   return polish_schedule(hard, problem, controls, hard_schedule(hard.parameters(), rollout(law, problem.x0, controls)),
-                         options);
+                         options, memo);
 }
 
 SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
                                      const std::vector<Control>& controls, const TautSchedule& first,
-                                     const SchedulePolishOptions& options) {
+                                     const SchedulePolishOptions& options, PolishMemo* memo) {
   if (first.size() != controls.size()) {
     throw std::invalid_argument("polish_schedule: the first schedule has " + std::to_string(first.size()) +
                                 " knots, the controls " + std::to_string(controls.size()));
   }
-  Polisher polisher(hard, problem, controls, options);
+  if (memo && !memo->serves(hard, problem)) {
+    throw std::logic_error("polish_schedule: the memo was made for another plant or problem");
+  }
+  Polisher polisher(hard, problem, controls, options, memo);
   Tried incumbent = polisher.solve(first, controls, true);
   std::set<TautSchedule> visited = {incumbent.schedule};
   int kept = 0;
@@ -256,7 +276,7 @@ SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const Optimal
 
 SchedulePolishResult iterate_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
                                       const std::vector<Control>& controls, const SchedulePolishOptions& options) {
-  Polisher polisher(hard, problem, controls, options);
+  Polisher polisher(hard, problem, controls, options, nullptr);
   std::vector<Control> current = controls;
   double cost = INFINITY;
   std::set<TautSchedule> visited;

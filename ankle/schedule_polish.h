@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "ankle/analytic_dynamics.h"
+#include "ankle/polish_memo.h"
 #include "ankle/problem.h"
 #include "ankle/scheduled_dynamics.h"
 #include "engine/augmented_lagrangian.h"
@@ -68,6 +69,7 @@ struct SchedulePolishResult {
   double cost = 0.0;              // re-rolled under the hard law
   double given_cost = 0.0;        // the given controls' re-rolled cost
   int solves = 0;                 // fixed-schedule solves
+  int repeats = 0;                // of which answered by the memo (done before in the plan)
   int iterations = 0;             // ILQG iterations over every solve
   int flips_kept = 0;             // neighbour moves that lowered the cost
   double ms = 0.0;
@@ -82,17 +84,19 @@ std::vector<engine::LinearStateRow<kStateDim>> schedule_rows(const PlantParamete
                                                              const TautSchedule& schedule, double delta);
 
 // The polish above. `hard` is the requested plant (its law is set to hard for the
-// re-rolls); `options.solve.ilqg` carries the plan's deadline and cancel flag.
+// re-rolls); `options.solve.ilqg` carries the plan's deadline and cancel flag. With a
+// memo (made for `hard` and `problem`, ankle/polish_memo.h), solves done before are
+// looked up, and new ones recorded; the result is the same either way.
 SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
                                      const std::vector<Control>& controls,
-                                     const SchedulePolishOptions& options = {});
+                                     const SchedulePolishOptions& options = {}, PolishMemo* memo = nullptr);
 
 // The same from a given first schedule (N entries) instead of the hard-law rollout's:
 // a smooth stage's controls re-rolled under the hard law can leave the basin the stage
 // found, while its own states' schedule keeps it.
 SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
                                      const std::vector<Control>& controls, const TautSchedule& first,
-                                     const SchedulePolishOptions& options = {});
+                                     const SchedulePolishOptions& options = {}, PolishMemo* memo = nullptr);
 
 // The baseline it was measured against: mode iteration without rows. Solve under the
 // plan's own schedule, re-roll under the hard law, take that rollout's schedule,

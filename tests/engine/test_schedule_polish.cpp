@@ -237,6 +237,52 @@ TEST(SchedulePolish, StartsFromAGivenFirstSchedule) {
   }
 }
 
+// The memo (ankle/polish_memo.h) changes no bit: a polish with it equals the polish
+// without it (controls, cost, solves, iterations), and the same polish again with the
+// same memo answers every solve from it. A second polish from other controls shares
+// only what it repeats. A memo made for another problem is refused by name. Which
+// bug it catches: a key that missed the controls, the schedule or the rows flag would
+// hand one solve another's answer (another cost, other controls); a hit not counted
+// as a solve would let the budget run past max_solves and change the result.
+TEST(SchedulePolish, MemoAnswersRepeatsWithTheSameBits) {
+  const AnalyticDynamics hard = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  const OptimalControlProblem problem = test::paper_problem(kCase1, ActuatorSet::kPneumaticOnly);
+  const std::vector<Control> first(test::kHorizon, Control(0.45, 0.15, 0.0));
+  const std::vector<Control> second(test::kHorizon, Control(0.40, 0.20, 0.0));
+  SchedulePolishOptions options;
+  options.max_solves = 4;
+  const SchedulePolishResult plain = polish_schedule(hard, problem, first, options);
+  PolishMemo memo(hard, problem);
+  const SchedulePolishResult recorded = polish_schedule(hard, problem, first, options, &memo);
+  const SchedulePolishResult repeated = polish_schedule(hard, problem, first, options, &memo);
+  for (const SchedulePolishResult* r : {&recorded, &repeated}) {
+    EXPECT_EQ(r->cost, plain.cost);
+    EXPECT_EQ(r->controls, plain.controls);
+    EXPECT_EQ(r->solves, plain.solves);
+    EXPECT_EQ(r->iterations, plain.iterations);
+    EXPECT_EQ(r->flips_kept, plain.flips_kept);
+  }
+  EXPECT_EQ(plain.repeats, 0);
+  EXPECT_EQ(recorded.repeats, 0) << "a polish never visits a schedule twice from the same controls";
+  EXPECT_EQ(repeated.repeats, repeated.solves);
+  EXPECT_EQ(memo.size(), recorded.solves);
+
+  const SchedulePolishResult other_plain = polish_schedule(hard, problem, second, options);
+  const SchedulePolishResult other = polish_schedule(hard, problem, second, options, &memo);
+  EXPECT_EQ(other.cost, other_plain.cost);
+  EXPECT_EQ(other.controls, other_plain.controls);
+  EXPECT_EQ(other.iterations, other_plain.iterations);
+  EXPECT_LT(other.repeats, other.solves) << "other controls are other solves";
+
+  const OptimalControlProblem motor = test::paper_problem(kCase1, ActuatorSet::kMotorOnly);
+  try {
+    polish_schedule(hard, motor, std::vector<Control>(test::kHorizon, Control::Zero()), options, &memo);
+    ADD_FAILURE() << "a memo made for another problem was accepted";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("memo"), std::string::npos) << e.what();
+  }
+}
+
 // Case 2, pneumatic only, default Wu: the search without the polish stops at 0.0262215,
 // 0.94 % above the certificate's best, 0.0259777 (docs/certificate.md: IPOPT's own
 // mode-schedule polish, which moves one switch of muscle 1 by one knot). The planner's
