@@ -76,7 +76,7 @@ State mujoco_euler_step(const PlantParameters& p, double dt, const State& x, con
   ControlMatrix fu = ControlMatrix::Zero();
   activation_rates(p, x, u, &rates, &fx, &fu);
   const bool need_jacobians = A || B;
-  const TorqueTerms t = need_jacobians ? torque_terms(p, x) : TorqueTerms{joint_torque(p, x), {}, {}};
+  const TorqueTerms t = need_jacobians ? torque_terms(p, x) : TorqueTerms{joint_torque(p, x), Eigen::Matrix<double, 1, kStateDim>::Zero(), {}};
   const double inertia = p.I + dt * p.mu;  // implicit damping
   const double accel = (t.tau - p.mu * x[kOmega] - gravity_torque(p, x[kTheta])) / inertia;
 
