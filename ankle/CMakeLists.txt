@@ -12,6 +12,7 @@ add_library(has_ankle STATIC
   scheduled_dynamics.cpp
   schedule_polish.cpp
   polish_memo.cpp
+  polish_paths.cpp
   trajectory.cpp)
 target_include_directories(has_ankle PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(has_ankle PUBLIC has_engine has_model)

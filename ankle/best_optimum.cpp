@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "ankle/analytic_dynamics.h"
+#include "ankle/polish_paths.h"
 
 namespace has {
 namespace {
@@ -200,7 +201,7 @@ class Outcome {
     std::lock_guard<std::mutex> lock(mutex_);
     IlqgResult& r = solved.result;
     if (!fold_stop(r, &result_)) return;
-    result_.starts.push_back({label, r.cost, solved.iterations, r.termination, std::move(solved.stages)});
+    result_.starts.push_back({label, r.cost, solved.iterations, r.termination, std::move(solved.stages), {}});
     if (usable(r)) candidates_.push_back({index, label, r.cost, r.plan.controls, {}});
     for (SmoothStage& stage : solved.smooth_stages) {
       char suffix[48];
@@ -303,15 +304,22 @@ PlanResult single_start(const DynamicsModel& dynamics, const OptimalControlProbl
   return outcome.take();
 }
 
+// Marks a polish done however its task ends (PolishPaths: those after it wait).
+struct PathsDone {
+  PolishPaths& paths;
+  int polish;
+  ~PathsDone() { paths.done(polish); }
+};
+
 // One candidate polished over mode schedules on the reference model, then one
 // hard-law solve of the back-end from the polish's controls, which gives the plan its
 // gains (and may descend further). That solve can leave the schedule's edge, and
 // the rollout's own schedule is then a new start: polished again while the cost falls
-// (at most `rounds` polishes).
+// (at most `rounds` polishes). A polish that `stop` ends is the last.
 Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& reference,
                         const OptimalControlProblem& problem, const Candidate& candidate,
                         const SchedulePolishOptions& polish, int rounds, const IlqgOptions& ilqg,
-                        PolishMemo* memo) {
+                        PolishMemo* memo, const PolishStop& stop) {
   SchedulePolishOptions options = polish;
   options.solve.ilqg.deadline = ilqg.deadline;
   options.solve.ilqg.cancel = ilqg.cancel;
@@ -323,16 +331,22 @@ Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& r
   for (int round = 0; round < rounds; ++round) {
     // An own-modes stage starts from its states' schedule, later rounds from the
     // hard-law rollout of the finishing solve's plan.
+    PolishStop in_round;
+    if (stop) {
+      in_round = [&, round](const PolishPoint& p) {
+        return stop({p.schedule, p.cost, p.solves_left, rounds - round - 1});
+      };
+    }
     const SchedulePolishResult polished =
         round == 0 && !candidate.states.empty()
             ? polish_schedule(reference, problem, controls, hard_schedule(reference.parameters(), candidate.states),
-                              options, memo)
-            : polish_schedule(reference, problem, controls, options, memo);
+                              options, memo, in_round)
+            : polish_schedule(reference, problem, controls, options, memo, in_round);
     IlqgResult r = solve_ilqg(*hard, problem, polished.controls, ilqg);
     solved.iterations += polished.iterations + r.iterations;
     if (round > 0 && !(usable(r) && r.cost < solved.result.cost * (1.0 - 1e-9))) break;
     solved.result = std::move(r);
-    if (!usable(solved.result) || stopped(solved.result)) break;
+    if (polished.joined || !usable(solved.result) || stopped(solved.result)) break;
     controls = solved.result.plan.controls;
   }
   return solved;
@@ -364,6 +378,8 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
   const std::vector<Candidate> candidates = distinct_first_schedules(reference, problem, std::move(chosen));
   PolishMemo memo(reference, problem);
   PolishMemo* const shared = options.share_polish_solves ? &memo : nullptr;
+  PolishPaths paths(static_cast<int>(candidates.size()));
+  std::vector<int> joined(candidates.size(), -1);  // the earlier polish each one joined
   std::vector<Solved> polished(candidates.size());
   std::mutex mutex;  // the anytime publication of a polish that beats the best so far
   double published = result->best.cost;
@@ -371,15 +387,21 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
     TaskGroup group(pool);
     for (std::size_t k = 0; k < candidates.size(); ++k) {
       group.run([&, k] {
+        const int index = static_cast<int>(k);
+        const PathsDone finished{paths, index};
+        PolishStop stop;
+        if (options.join_polish_paths) {
+          stop = [&, index](const PolishPoint& p) { return (joined[index] = paths.join(index, p)) >= 0; };
+        }
         const std::string label = "mode polish of " + candidates[k].label;
         polished[k] = polish_candidate(dynamics, reference, problem, candidates[k], options.mode_polish,
-                                       options.polish_rounds, with_hooks(options, hooks, start, label), shared);
+                                       options.polish_rounds, with_hooks(options, hooks, start, label), shared, stop);
         const IlqgResult& r = polished[k].result;
         std::lock_guard<std::mutex> lock(mutex);
         if (!hooks.on_improvement || !usable(r) || !(r.cost < published)) return;
         published = r.cost;
         PlanResult so_far = *result;
-        so_far.starts.push_back({label, r.cost, polished[k].iterations, r.termination, {}});
+        so_far.starts.push_back({label, r.cost, polished[k].iterations, r.termination, {}, {}});
         so_far.best = r;
         so_far.best_start = label;
         so_far.total_ms = ms_since(start);
@@ -393,7 +415,8 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
     IlqgResult& r = polished[k].result;
     if (!fold_stop(r, result)) continue;
     const std::string label = "mode polish of " + candidates[k].label;
-    result->starts.push_back({label, r.cost, polished[k].iterations, r.termination, {}});
+    const std::string joined_label = joined[k] >= 0 ? "mode polish of " + candidates[joined[k]].label : "";
+    result->starts.push_back({label, r.cost, polished[k].iterations, r.termination, {}, joined_label});
     if (!usable(r) || !(r.cost < result->best.cost)) continue;
     result->best = std::move(r);
     result->best_start = label;
@@ -484,7 +507,7 @@ void finish_smooth(const DynamicsModel& dynamics, const OptimalControlProblem& p
   IlqgResult r = solve_ilqg(*copy, problem, result->best.plan.controls, ilqg);
   result->total_ms = ms_since(start);
   if (!fold_stop(r, result)) return;
-  result->starts.push_back({label, r.cost, r.iterations, r.termination, {}});
+  result->starts.push_back({label, r.cost, r.iterations, r.termination, {}, {}});
   if (!usable(r) || !(r.cost < result->best.cost)) return;
   result->best = std::move(r);
   result->best_start = label;

@@ -16,7 +16,8 @@
 // Under the hard law the cheapest few of them, and the cheapest few of their
 // continuations' last smooth stages, are finally polished over mode schedules
 // (ankle/schedule_polish.h), each reported as the start "mode polish of <its start>"
-// or "mode polish of <its start> (smooth <width>)".
+// or "mode polish of <its start> (smooth <width>)"; a polish that reaches an incumbent
+// an earlier one passed stops there (ankle/polish_paths.h).
 // Every start of every set is one task on a shared ThreadPool. The plan is anytime:
 // each time the best plan so far improves, PlanHooks::on_improvement sees it.
 #pragma once
@@ -86,6 +87,11 @@ struct EscapeOptions {
   // (ankle/polish_memo.h): a solve met again is looked up, not redone. The plan is the
   // same to the bit either way; false only to measure what it saves.
   bool share_polish_solves = true;
+  // A polish that reaches an incumbent an earlier polish of the same plan passed (the
+  // same schedule at the same cost, with at least its budget left) stops there
+  // (ankle/polish_paths.h): the earlier one searched on from there. Listed with
+  // StartReport::joined naming it. Deterministic either way, not the same bits.
+  bool join_polish_paths = true;
   // Under a smooth law, where no mode polish follows, the best plan is solved on from
   // its controls for at most this many iterations (0: not), with the cost test that
   // also needs the full step's model to see convergence

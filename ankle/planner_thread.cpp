@@ -19,7 +19,7 @@ PlanResult PlanRequest::solve(const PlanHooks& hooks, const std::atomic<bool>* c
   PlanResult result;
   result.total_ms = r.solve_ms;
   result.best_start = "warm start";
-  result.starts.push_back({"warm start", r.cost, r.iterations, r.termination, {}});
+  result.starts.push_back({"warm start", r.cost, r.iterations, r.termination, {}, {}});
   result.cancelled = r.termination == IlqgTermination::kCancelled;
   result.budget_exhausted = r.termination == IlqgTermination::kTimeBudget;
   result.best = std::move(r);

@@ -147,6 +147,7 @@ class Polisher {
 
   const PlantParameters& plant() const { return hard_.parameters(); }
   bool budget_left() const { return result_.solves < options_.max_solves && !stop_; }
+  int solves_left() const { return options_.max_solves - result_.solves; }
 
   // Solves `schedule` from `controls`, with or without the rows (or finds the answer
   // in the memo: a repeat counts as a solve, so the budget runs out where it would);
@@ -189,8 +190,9 @@ class Polisher {
     return rollout(hard_, problem_.x0, controls);
   }
 
-  SchedulePolishResult finish(int flips_kept) {
+  SchedulePolishResult finish(int flips_kept, bool joined = false) {
     result_.flips_kept = flips_kept;
+    result_.joined = joined;
     result_.ms = elapsed_ms(begin_);
     return std::move(result_);
   }
@@ -234,16 +236,17 @@ std::vector<Row> schedule_rows(const PlantParameters& p, const TautSchedule& sch
 
 SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
                                      const std::vector<Control>& controls, const SchedulePolishOptions& options,
-                                     PolishMemo* memo) {
+                                     PolishMemo* memo, const PolishStop& stop) {
   AnalyticDynamics law = hard;
   law.set_slack(SlackLaw::kHard, 0.0);
   return polish_schedule(hard, problem, controls, hard_schedule(hard.parameters(), rollout(law, problem.x0, controls)),
-                         options, memo);
+                         options, memo, stop);
 }
 
 SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
                                      const std::vector<Control>& controls, const TautSchedule& first,
-                                     const SchedulePolishOptions& options, PolishMemo* memo) {
+                                     const SchedulePolishOptions& options, PolishMemo* memo,
+                                     const PolishStop& stop) {
   if (first.size() != controls.size()) {
     throw std::invalid_argument("polish_schedule: the first schedule has " + std::to_string(first.size()) +
                                 " knots, the controls " + std::to_string(controls.size()));
@@ -253,6 +256,7 @@ SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const Optimal
   }
   Polisher polisher(hard, problem, controls, options, memo);
   Tried incumbent = polisher.solve(first, controls, true);
+  if (stop && stop({incumbent.schedule, incumbent.cost, polisher.solves_left(), 0})) return polisher.finish(0, true);
   std::set<TautSchedule> visited = {incumbent.schedule};
   int kept = 0;
   bool moved = true;
@@ -266,6 +270,9 @@ SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const Optimal
       if (tried.cost < incumbent.cost * (1.0 - 1e-9)) {
         incumbent = std::move(tried);
         ++kept;
+        if (stop && stop({incumbent.schedule, incumbent.cost, polisher.solves_left(), 0})) {
+          return polisher.finish(kept, true);
+        }
         moved = true;
         break;
       }

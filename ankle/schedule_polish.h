@@ -25,6 +25,7 @@
 // dearer than the controls given (their own cost is the first candidate).
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "ankle/analytic_dynamics.h"
@@ -72,8 +73,21 @@ struct SchedulePolishResult {
   int repeats = 0;                // of which answered by the memo (done before in the plan)
   int iterations = 0;             // ILQG iterations over every solve
   int flips_kept = 0;             // neighbour moves that lowered the cost
+  bool joined = false;            // a PolishStop ended it at a schedule another polish had reached
   double ms = 0.0;
 };
+
+// Asked at each incumbent (the first schedule's solve, then each cheaper neighbour)
+// with its schedule and hard-law cost: true ends the polish there with the cheapest
+// found so far (SchedulePolishResult::joined). plan_best's polishes stop where an
+// earlier one has been at the same cost (ankle/polish_paths.h).
+struct PolishPoint {
+  const TautSchedule& schedule;
+  double cost;       // the incumbent's, re-rolled under the hard law
+  int solves_left;   // of this polish's max_solves
+  int rounds_left;   // polishes after this one (plan_best's polish_rounds; 0 here)
+};
+using PolishStop = std::function<bool(const PolishPoint&)>;
 
 // The controls' cost re-rolled from x0 under `hard` (the requested plant, hard law).
 double hard_cost(AnalyticDynamics& hard, const OptimalControlProblem& problem, const std::vector<Control>& controls);
@@ -86,17 +100,20 @@ std::vector<engine::LinearStateRow<kStateDim>> schedule_rows(const PlantParamete
 // The polish above. `hard` is the requested plant (its law is set to hard for the
 // re-rolls); `options.solve.ilqg` carries the plan's deadline and cancel flag. With a
 // memo (made for `hard` and `problem`, ankle/polish_memo.h), solves done before are
-// looked up, and new ones recorded; the result is the same either way.
+// looked up, and new ones recorded; the result is the same either way. With `stop`,
+// the polish may end early (PolishStop).
 SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
                                      const std::vector<Control>& controls,
-                                     const SchedulePolishOptions& options = {}, PolishMemo* memo = nullptr);
+                                     const SchedulePolishOptions& options = {}, PolishMemo* memo = nullptr,
+                                     const PolishStop& stop = {});
 
 // The same from a given first schedule (N entries) instead of the hard-law rollout's:
 // a smooth stage's controls re-rolled under the hard law can leave the basin the stage
 // found, while its own states' schedule keeps it.
 SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,
                                      const std::vector<Control>& controls, const TautSchedule& first,
-                                     const SchedulePolishOptions& options = {}, PolishMemo* memo = nullptr);
+                                     const SchedulePolishOptions& options = {}, PolishMemo* memo = nullptr,
+                                     const PolishStop& stop = {});
 
 // The baseline it was measured against: mode iteration without rows. Solve under the
 // plan's own schedule, re-roll under the hard law, take that rollout's schedule,

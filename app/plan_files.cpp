@@ -38,6 +38,7 @@ nlohmann::json starts_json(const PlanResult& result) {
                       {"iterations", s.iterations},
                       {"termination", std::string(to_string(s.termination))},
                       {"stages", std::move(stages)}});
+    if (!s.joined.empty()) starts.back()["joined"] = s.joined;
   }
   return starts;
 }

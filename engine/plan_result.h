@@ -26,6 +26,7 @@ struct StartReport {
   int iterations = 0; // solver iterations over all of the start's stages
   IlqgTermination termination = IlqgTermination::kMaxIterations;
   std::vector<StageReport> stages;  // the continuation's stages in order, before the final solve
+  std::string joined;  // a search that stopped where an earlier one had been: that one's label
 };
 
 template <int NX, int NU>

@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "ankle/best_optimum.h"
+#include "ankle/polish_paths.h"
 #include "ankle/schedule_polish.h"
 #include "paper_problem.h"
 
@@ -205,14 +206,21 @@ TEST(SchedulePolish, IsNeverDearerThanItsInputAndReportsItsHardLawCost) {
   }
 }
 
+// Case 1 pneumatic under the hard law, from constant valve commands: the common
+// problem of the polish tests that follow.
+struct ConstantValves {
+  AnalyticDynamics hard = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  OptimalControlProblem problem = test::paper_problem(kCase1, ActuatorSet::kPneumaticOnly);
+  std::vector<Control> controls = std::vector<Control>(test::kHorizon, Control(0.45, 0.15, 0.0));
+};
+
 // A given first schedule: the controls' own hard-law rollout schedule reproduces the
 // polish that derives it (same solves, same iterations, same cost), another schedule
 // takes another path and is still never dearer than the controls, and a schedule of
 // the wrong length is refused by name instead of read past its end.
 TEST(SchedulePolish, StartsFromAGivenFirstSchedule) {
-  const AnalyticDynamics hard = test::analytic_dynamics(SlackLaw::kHard, 0.01);
-  const OptimalControlProblem problem = test::paper_problem(kCase1, ActuatorSet::kPneumaticOnly);
-  const std::vector<Control> controls(test::kHorizon, Control(0.45, 0.15, 0.0));
+  const ConstantValves c;
+  const auto& [hard, problem, controls] = c;
   SchedulePolishOptions options;
   options.max_solves = 4;
   AnalyticDynamics rolled = hard;
@@ -245,9 +253,8 @@ TEST(SchedulePolish, StartsFromAGivenFirstSchedule) {
 // hand one solve another's answer (another cost, other controls); a hit not counted
 // as a solve would let the budget run past max_solves and change the result.
 TEST(SchedulePolish, MemoAnswersRepeatsWithTheSameBits) {
-  const AnalyticDynamics hard = test::analytic_dynamics(SlackLaw::kHard, 0.01);
-  const OptimalControlProblem problem = test::paper_problem(kCase1, ActuatorSet::kPneumaticOnly);
-  const std::vector<Control> first(test::kHorizon, Control(0.45, 0.15, 0.0));
+  const ConstantValves c;
+  const auto& [hard, problem, first] = c;
   const std::vector<Control> second(test::kHorizon, Control(0.40, 0.20, 0.0));
   SchedulePolishOptions options;
   options.max_solves = 4;
@@ -283,6 +290,64 @@ TEST(SchedulePolish, MemoAnswersRepeatsWithTheSameBits) {
   }
 }
 
+// A PolishStop is asked at each incumbent (the first schedule's solve, then each
+// cheaper neighbour) with its cost and budget left; ending there leaves the cheapest
+// found so far, which is the same polish cut at as many solves. Catches a stop asked
+// at rejected neighbours (more asks than incumbents, or a cost that does not fall), a
+// wrong budget, a stop that drops the cheapest so far or solves on, and one that
+// changes the search while it answers false.
+TEST(SchedulePolish, StopEndsThePolishAtTheIncumbentItIsAskedAbout) {
+  const ConstantValves c;
+  const auto& [hard, problem, given] = c;
+  SchedulePolishOptions options;
+  options.max_solves = 8;
+  const SchedulePolishResult plain = polish_schedule(hard, problem, given, options);
+  ASSERT_GE(plain.flips_kept, 1) << "no incumbent after the first schedule: nothing to stop at";
+
+  std::vector<TautSchedule> asked;
+  std::vector<double> costs;
+  std::vector<int> left;
+  const SchedulePolishResult never = polish_schedule(hard, problem, given, options, nullptr, [&](const PolishPoint& p) {
+    asked.push_back(p.schedule);
+    costs.push_back(p.cost);
+    left.push_back(p.solves_left);
+    EXPECT_EQ(p.rounds_left, 0);
+    return false;
+  });
+  EXPECT_EQ(never.cost, plain.cost);
+  EXPECT_EQ(never.controls, plain.controls);
+  EXPECT_EQ(never.solves, plain.solves);
+  EXPECT_EQ(never.iterations, plain.iterations);
+  EXPECT_FALSE(never.joined);
+  ASSERT_EQ(static_cast<int>(asked.size()), 1 + plain.flips_kept) << "the first schedule and each incumbent";
+  EXPECT_EQ(left[0], options.max_solves - 1) << "asked after the first solve";
+  for (std::size_t i = 1; i < asked.size(); ++i) {
+    EXPECT_LT(costs[i], costs[i - 1]) << "incumbent " << i;
+    EXPECT_LT(left[i], left[i - 1]) << "incumbent " << i;
+    EXPECT_NE(asked[i], asked[i - 1]);
+  }
+  EXPECT_EQ(costs.back(), plain.cost);
+
+  for (int stop_at : {1, 2}) {
+    int asks = 0;
+    const SchedulePolishResult stopped =
+        polish_schedule(hard, problem, given, options, nullptr, [&](const PolishPoint& p) {
+          EXPECT_EQ(p.schedule, asked[static_cast<std::size_t>(asks)]) << "ask " << asks;
+          return ++asks == stop_at;
+        });
+    EXPECT_TRUE(stopped.joined);
+    EXPECT_EQ(stopped.flips_kept, stop_at - 1);
+    EXPECT_EQ(stopped.solves, options.max_solves - left[static_cast<std::size_t>(stop_at - 1)]);
+    EXPECT_EQ(stopped.cost, costs[static_cast<std::size_t>(stop_at - 1)]);
+    SchedulePolishOptions cut = options;
+    cut.max_solves = stopped.solves;
+    const SchedulePolishResult prefix = polish_schedule(hard, problem, given, cut);
+    EXPECT_EQ(stopped.cost, prefix.cost) << "stopped at ask " << stop_at;
+    EXPECT_EQ(stopped.controls, prefix.controls);
+    EXPECT_EQ(stopped.iterations, prefix.iterations);
+  }
+}
+
 // Case 2, pneumatic only, default Wu: the search without the polish stops at 0.0262215,
 // 0.94 % above the certificate's best, 0.0259777 (docs/certificate.md: IPOPT's own
 // mode-schedule polish, which moves one switch of muscle 1 by one knot). The planner's
@@ -303,11 +368,13 @@ TEST(SchedulePolish, ReachesTheCertificatesBestOnCase2Pneumatic) {
 // plan_best's last stage under the hard law: the cheapest distinct starts polished,
 // each listed after the starts by the name it reports; the polished plan is the
 // result, its trajectory the hard law's rollout of its controls (so the schedule's
-// plant does not leak into the plan).
+// plant does not leak into the plan). Without joins, so that every polish runs its
+// whole path (joins: the next test).
 TEST(SchedulePolish, IsPlanBestsLastStageUnderTheHardLaw) {
   const OptimalControlProblem problem = test::paper_problem(kCase2, ActuatorSet::kPneumaticOnly);
   const AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);
-  const EscapeOptions options;
+  EscapeOptions options;
+  options.join_polish_paths = false;
   const PlanResult r = plan_best(dynamics, problem, SlackLaw::kHard, 0.01, options);
   EXPECT_EQ(r.best_start.rfind("mode polish of ", 0), 0u) << r.best_start;
   const auto polished = std::find_if(r.starts.begin(), r.starts.end(), [](const StartReport& s) {
@@ -357,6 +424,58 @@ TEST(SchedulePolish, IsPlanBestsLastStageUnderTheHardLaw) {
     ASSERT_LT((replay[k] - r.best.plan.states[k]).cwiseAbs().maxCoeff(), 1e-12) << "state " << k;
   }
   EXPECT_EQ(r.best.plan.gains.size(), static_cast<std::size_t>(problem.horizon));
+}
+
+// The plan's polishes stop where an earlier one has been (EscapeOptions::
+// join_polish_paths, ankle/polish_paths.h). The plan is the same on two threads as on
+// one (a pool of no workers runs the polishes one after another on the planning
+// thread), so no join depends on timing; each joined polish names one listed at least
+// two places before it; and the plan costs what it costs without joins, to the
+// polish's own convergence (its solves stop at a relative cost change of 1e-10), in
+// fewer iterations. Catches a join decided by which thread got there first, a join of
+// the polish just before, and joins that lose the plan's optimum.
+TEST(SchedulePolish, PolishesJoinEarlierOnesWithoutChangingThePlan) {
+  const OptimalControlProblem problem = test::paper_problem(kCase2, ActuatorSet::kPneumaticOnly);
+  const AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  const EscapeOptions options;
+  const PlanResult two = plan_best(dynamics, problem, SlackLaw::kHard, 0.01, options);
+  ThreadPool none(0);
+  PlanHooks sequential;
+  sequential.pool = &none;
+  const PlanResult one = plan_best(dynamics, problem, SlackLaw::kHard, 0.01, options, sequential);
+  EXPECT_EQ(two.best.cost, one.best.cost);
+  EXPECT_EQ(two.best.plan.controls, one.best.plan.controls);
+  EXPECT_EQ(two.best_start, one.best_start);
+  ASSERT_EQ(two.starts.size(), one.starts.size());
+  int joined = 0, iterations = 0;
+  for (std::size_t k = 0; k < two.starts.size(); ++k) {
+    const StartReport& s = two.starts[k];
+    EXPECT_EQ(s.label, one.starts[k].label);
+    EXPECT_EQ(s.cost, one.starts[k].cost) << s.label;
+    EXPECT_EQ(s.joined, one.starts[k].joined) << s.label;
+    iterations += s.iterations;
+    if (s.joined.empty()) continue;
+    ++joined;
+    const auto target = std::find_if(two.starts.begin(), two.starts.end(),
+                                     [&](const StartReport& t) { return t.label == s.joined; });
+    ASSERT_NE(target, two.starts.end()) << s.label << " joined " << s.joined << ", not a listed polish";
+    EXPECT_EQ(target->label.rfind("mode polish of ", 0), 0u) << target->label;
+    EXPECT_GE(static_cast<long>(k) - std::distance(two.starts.begin(), target), PolishPaths::kGap) << s.label;
+  }
+  EXPECT_GE(joined, 1) << "no polish met an earlier one's path: the test shows nothing";
+
+  EscapeOptions apart = options;
+  apart.join_polish_paths = false;
+  const PlanResult alone = plan_best(dynamics, problem, SlackLaw::kHard, 0.01, apart);
+  int alone_iterations = 0;
+  for (const StartReport& s : alone.starts) {
+    EXPECT_TRUE(s.joined.empty()) << s.label;
+    alone_iterations += s.iterations;
+  }
+  std::printf("case 2 pneumatic: %d polishes joined; %.12g in %d iterations, without joins %.12g in %d\n", joined,
+              two.best.cost, iterations, alone.best.cost, alone_iterations);
+  EXPECT_LE(two.best.cost, alone.best.cost * (1.0 + 1e-9));
+  EXPECT_LT(iterations, alone_iterations);
 }
 
 }  // namespace

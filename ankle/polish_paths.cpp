@@ -1,0 +1,49 @@
+#include "ankle/polish_paths.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace has {
+
+PolishPaths::PolishPaths(int polishes)
+    : paths_(static_cast<std::size_t>(std::max(polishes, 0))), done_(paths_.size(), false) {}
+
+void PolishPaths::check(int k) const {
+  if (k < 0 || k >= static_cast<int>(paths_.size())) {
+    throw std::out_of_range("PolishPaths: polish " + std::to_string(k) + " of " + std::to_string(paths_.size()));
+  }
+}
+
+bool PolishPaths::covers(const Passed& earlier, const PolishPoint& point) {
+  return std::abs(point.cost - earlier.cost) <= kSameCost * std::abs(earlier.cost) &&
+         earlier.solves_left >= point.solves_left && earlier.rounds_left >= point.rounds_left;
+}
+
+int PolishPaths::join(int k, const PolishPoint& point) {
+  check(k);
+  std::unique_lock<std::mutex> lock(mutex_);
+  const int last = k - kGap;  // the latest polish k may join
+  finished_.wait(lock, [&] {
+    return std::all_of(done_.begin(), done_.begin() + std::max(last + 1, 0), [](bool d) { return d; });
+  });
+  for (int j = 0; j <= last; ++j) {
+    const std::map<TautSchedule, Passed>& path = paths_[static_cast<std::size_t>(j)];
+    const auto it = path.find(point.schedule);
+    if (it != path.end() && covers(it->second, point)) return j;
+  }
+  paths_[static_cast<std::size_t>(k)].emplace(point.schedule, Passed{point.cost, point.solves_left, point.rounds_left});
+  return -1;
+}
+
+void PolishPaths::done(int k) {
+  check(k);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_[static_cast<std::size_t>(k)] = true;
+  }
+  finished_.notify_all();
+}
+
+}  // namespace has
