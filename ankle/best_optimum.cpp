@@ -379,7 +379,7 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
   PolishMemo memo(reference, problem);
   PolishMemo* const shared = options.share_polish_solves ? &memo : nullptr;
   PolishPaths paths(static_cast<int>(candidates.size()));
-  std::vector<int> joined(candidates.size(), -1);  // the earlier polish each one joined
+  auto label_of = [&](std::size_t k) { return "mode polish of " + candidates[k].label; };
   std::vector<Solved> polished(candidates.size());
   std::mutex mutex;  // the anytime publication of a polish that beats the best so far
   double published = result->best.cost;
@@ -391,9 +391,9 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
         const PathsDone finished{paths, index};
         PolishStop stop;
         if (options.join_polish_paths) {
-          stop = [&, index](const PolishPoint& p) { return (joined[index] = paths.join(index, p)) >= 0; };
+          stop = [&, index](const PolishPoint& p) { return paths.join(index, p) >= 0; };
         }
-        const std::string label = "mode polish of " + candidates[k].label;
+        const std::string label = label_of(k);
         polished[k] = polish_candidate(dynamics, reference, problem, candidates[k], options.mode_polish,
                                        options.polish_rounds, with_hooks(options, hooks, start, label), shared, stop);
         const IlqgResult& r = polished[k].result;
@@ -414,9 +414,10 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     IlqgResult& r = polished[k].result;
     if (!fold_stop(r, result)) continue;
-    const std::string label = "mode polish of " + candidates[k].label;
-    const std::string joined_label = joined[k] >= 0 ? "mode polish of " + candidates[joined[k]].label : "";
-    result->starts.push_back({label, r.cost, polished[k].iterations, r.termination, {}, joined_label});
+    const std::string label = label_of(k);
+    const int joined = paths.joined(static_cast<int>(k));
+    result->starts.push_back({label, r.cost, polished[k].iterations, r.termination, {},
+                              joined >= 0 ? label_of(static_cast<std::size_t>(joined)) : ""});
     if (!usable(r) || !(r.cost < result->best.cost)) continue;
     result->best = std::move(r);
     result->best_start = label;

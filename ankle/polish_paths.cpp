@@ -8,7 +8,7 @@
 namespace has {
 
 PolishPaths::PolishPaths(int polishes)
-    : paths_(static_cast<std::size_t>(std::max(polishes, 0))), done_(paths_.size(), false) {}
+    : paths_(static_cast<std::size_t>(std::max(polishes, 0))), done_(paths_.size(), false), joined_(paths_.size(), -1) {}
 
 void PolishPaths::check(int k) const {
   if (k < 0 || k >= static_cast<int>(paths_.size())) {
@@ -31,7 +31,7 @@ int PolishPaths::join(int k, const PolishPoint& point) {
   for (int j = 0; j <= last; ++j) {
     const std::map<TautSchedule, Passed>& path = paths_[static_cast<std::size_t>(j)];
     const auto it = path.find(point.schedule);
-    if (it != path.end() && covers(it->second, point)) return j;
+    if (it != path.end() && covers(it->second, point)) return joined_[static_cast<std::size_t>(k)] = j;
   }
   paths_[static_cast<std::size_t>(k)].emplace(point.schedule, Passed{point.cost, point.solves_left, point.rounds_left});
   return -1;
@@ -44,6 +44,12 @@ void PolishPaths::done(int k) {
     done_[static_cast<std::size_t>(k)] = true;
   }
   finished_.notify_all();
+}
+
+int PolishPaths::joined(int k) const {
+  check(k);
+  std::lock_guard<std::mutex> lock(mutex_);
+  return joined_[static_cast<std::size_t>(k)];
 }
 
 }  // namespace has

@@ -48,6 +48,8 @@ class PolishPaths {
   int join(int k, const PolishPoint& point);
   // Polish k is finished: its path is complete.
   void done(int k);
+  // The polish that k joined, or -1.
+  int joined(int k) const;
 
  private:
   struct Passed {
@@ -57,10 +59,11 @@ class PolishPaths {
   void check(int k) const;
   static bool covers(const Passed& earlier, const PolishPoint& point);
 
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable finished_;
   std::vector<std::map<TautSchedule, Passed>> paths_;  // each polish's incumbents
   std::vector<bool> done_;
+  std::vector<int> joined_;  // by polish, -1 until it joins
 };
 
 }  // namespace has

@@ -49,6 +49,9 @@ TEST(PolishPaths, JoinsTheFirstPolishAtLeastTwoPlacesBeforeWhosePathHoldsTheSche
   EXPECT_EQ(paths.join(4, at(d)), -1) << "polish 3 is too close to polish 4";
   EXPECT_EQ(paths.join(4, at(e)), 2);
   EXPECT_EQ(paths.join(4, at(c)), 1) << "polishes 1 and 2 passed c: the first of them";
+  EXPECT_EQ(paths.joined(4), 1) << "the last join is the one that stopped it";
+  EXPECT_EQ(paths.joined(2), 0);
+  EXPECT_EQ(paths.joined(1), -1);
   paths.done(4);
   EXPECT_THROW(paths.join(5, at(a)), std::out_of_range);
   EXPECT_THROW(paths.done(-1), std::out_of_range);
