@@ -280,6 +280,9 @@ class Outcome {
 IlqgOptions with_hooks(const EscapeOptions& options, const PlanHooks& hooks,
                        Clock::time_point start, const std::string& label) {
   IlqgOptions ilqg = options.ilqg;
+  // A solve shares its derivatives and trials with an idle worker of the plan's pool
+  // (the tail of a plan, when fewer solves than workers are left); the plan is the same.
+  if (!ilqg.pool) ilqg.pool = hooks.pool ? hooks.pool : &ThreadPool::shared();
   if (options.budget_ms > 0.0) {
     ilqg.deadline = std::min(ilqg.deadline, start + std::chrono::duration_cast<Clock::duration>(
                                                         std::chrono::duration<double, std::milli>(options.budget_ms)));

@@ -7,6 +7,7 @@ namespace has {
 PlanResult PlanRequest::solve(const PlanHooks& hooks, const std::atomic<bool>* cancel) const {
   EscapeOptions options = escape;
   options.ilqg.cancel = cancel;
+  if (!options.ilqg.pool) options.ilqg.pool = hooks.pool ? hooks.pool : &ThreadPool::shared();
   if (options.enabled || warm_start.empty()) {
     return plan_best(*dynamics, problem, slack, slack_width, options, hooks);
   }

@@ -1,6 +1,9 @@
 // ILQG on the paper's problem: one whole solve from zero controls (solve_ilqg, no
 // escape from poor optima), and the cost of one iteration.
+#include <chrono>
+
 #include "bench/bench_common.h"
+#include "engine/thread_pool.h"
 
 namespace has::bench {
 namespace {
@@ -53,6 +56,34 @@ void BM_Iteration(benchmark::State& state, Backend b, int which, ActuatorSet set
   counters.report(state);
 }
 
+// The same differential in wall time, serial (pool 0) or with IlqgOptions::pool: one
+// worker beside the solving thread (engine/ilqg.h), the 2 cores of the target machine.
+// Wall time, since half of the work runs on another thread; the plans are the serial
+// ones to the bit (tests/planner/test_parallel_solve.cpp), so the counters agree.
+void BM_IterationWall(benchmark::State& state, Backend b, int which, ActuatorSet set, bool pooled) {
+  static ThreadPool pool(1);
+  auto dynamics = make_dynamics(b);
+  const OptimalControlProblem problem = paper_problem(which, set);
+  const std::vector<Control> zero = zero_controls();
+  IlqgOptions whole, fixed_part;
+  fixed_part.max_iterations = 0;
+  if (pooled) whole.pool = fixed_part.pool = &pool;
+  SolveCounters counters;
+  using Clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    const IlqgResult r = solve_ilqg(*dynamics, problem, zero, whole);
+    const auto t1 = Clock::now();
+    const IlqgResult r0 = solve_ilqg(*dynamics, problem, zero, fixed_part);
+    const auto t2 = Clock::now();
+    benchmark::DoNotOptimize(r0.cost);
+    const std::chrono::duration<double> marginal = (t1 - t0) - (t2 - t1);
+    state.SetIterationTime(marginal.count() / std::max(r.iterations, 1));
+    counters.add(r);
+  }
+  counters.report(state);
+}
+
 // One iteration from a converged warm start (max_iterations = 1), the same
 // differential: T(max_iterations = 1) - T(max_iterations = 0), both from the converged
 // controls. At a converged plan an iteration is not a typical one: with the analytic
@@ -91,6 +122,15 @@ const bool registered = [] {
         ->UseManualTime()
         ->Unit(benchmark::kMicrosecond)
         ->Iterations(b == Backend::kMujoco ? 2 : 20);
+  });
+  for_each_problem([](Backend b, int which, ActuatorSet set, const std::string& suffix) {
+    for (bool pooled : {false, true}) {
+      add(std::string(pooled ? "BM_IterationWall/pooled/" : "BM_IterationWall/serial/") + suffix,
+          BM_IterationWall, b, which, set, pooled)
+          ->UseManualTime()
+          ->Unit(benchmark::kMicrosecond)
+          ->Iterations(b == Backend::kMujoco ? 4 : 20);
+    }
   });
   for (Backend b : kBackends) {
     add(std::string("BM_IterationWarm/") + name(b) + "/case1/hybrid", BM_IterationWarm, b, 1,

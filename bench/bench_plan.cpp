@@ -1,16 +1,21 @@
 // The default plan: plan_best with the default EscapeOptions (continuation through the
 // smoothed slack flag, the co-contraction start, the other actuator sets' plans as warm
 // starts) on the paper's grid.
+#include <limits>
+
 #include "bench/bench_common.h"
 #include "ankle/best_optimum.h"
 
 namespace has::bench {
 namespace {
 
-void BM_Plan(benchmark::State& state, Backend b, int which, ActuatorSet set) {
+// unshared: no solve offers work to an idle worker (IlqgOptions::pool_min_rollout_ms
+// past any rollout), for what the sharing is worth on a whole plan; the plan is the same.
+void BM_Plan(benchmark::State& state, Backend b, int which, ActuatorSet set, bool unshared) {
   auto dynamics = make_dynamics(b);
   const OptimalControlProblem problem = paper_problem(which, set);
-  const EscapeOptions options;
+  EscapeOptions options;
+  if (unshared) options.ilqg.pool_min_rollout_ms = std::numeric_limits<double>::infinity();
   auto calls = std::make_shared<CallCounts>();
   plan_best(CountingDynamics(make_dynamics(b), calls), problem, SlackLaw::kHard, plant().slack_width,
             options);  // untimed: the work a plan does, sibling plans included
@@ -35,9 +40,12 @@ void BM_Plan(benchmark::State& state, Backend b, int which, ActuatorSet set) {
 
 const bool registered = [] {
   for_each_problem([](Backend b, int which, ActuatorSet set, const std::string& suffix) {
-    auto* bm = add("BM_Plan/" + suffix, BM_Plan, b, which, set)->Unit(benchmark::kMillisecond);
+    auto* bm = add("BM_Plan/" + suffix, BM_Plan, b, which, set, false)->Unit(benchmark::kMillisecond);
     // The MuJoCo plans take seconds each: one run each (deterministic work).
-    if (b == Backend::kMujoco) bm->Iterations(1);
+    if (b == Backend::kMujoco) {
+      bm->Iterations(1);
+      add("BM_Plan/unshared/" + suffix, BM_Plan, b, which, set, true)->Unit(benchmark::kMillisecond)->Iterations(1);
+    }
   });
   return true;
 }();

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "engine/box_qp.h"
 #include "engine/ilqg.h"
+#include "engine/offered_task.h"
 
 namespace has::engine {
 namespace ilqg_detail {
@@ -31,6 +33,13 @@ struct ExpectedDecrease {
   double d1 = 0.0, d2 = 0.0;
   double g1 = 0.0, g2 = 0.0;
   double at(double alpha) const { return -(alpha * d1 + alpha * alpha * d2); }
+};
+
+// One line-search trial as the Armijo rule judged it.
+struct Trial {
+  bool accepted = false;
+  double cost = 0.0;
+  double predicted = 0.0;
 };
 
 template <int NX, int NU>
@@ -69,9 +78,16 @@ class IlqgSolver {
   bool initialise(const std::vector<Control>& initial_controls, const std::vector<State>* initial_states);
   bool backward_pass(ExpectedDecrease* expected);
   void linearize_all();
+  void linearize_range(Plant<NX, NU>& plant, int begin, int end);
+  Plant<NX, NU>* helper();
   bool line_search(const ExpectedDecrease& expected, double* new_cost);
-  void forward_pass(double alpha, std::vector<State>* states, std::vector<Control>* controls);
-  double predicted_decrease(const ExpectedDecrease& expected, double alpha) const;
+  Trial try_step(Plant<NX, NU>& plant, double alpha, const ExpectedDecrease& expected,
+                 std::vector<State>* states, std::vector<Control>* controls);
+  void take_step(const Trial& trial, double alpha, double* new_cost);
+  void forward_pass(Plant<NX, NU>& plant, double alpha, std::vector<State>* states,
+                    std::vector<Control>* controls);
+  double predicted_decrease(const ExpectedDecrease& expected, double alpha,
+                            const std::vector<State>& trial_states) const;
   bool acceptable(double decrease, double predicted) const;
   bool model_sees_convergence(const ExpectedDecrease& expected) const;
   void close_gaps();
@@ -100,6 +116,12 @@ class IlqgSolver {
   std::vector<FeedbackGain> gains_;
   std::vector<State> trial_states_;
   std::vector<Control> trial_controls_;
+  // With options.pool: the clone of the plant a worker uses, and the buffers of the
+  // second trial of a pair.
+  bool offer_work_ = false;  // options.pool given, and the plant slow enough to share
+  std::unique_ptr<Plant<NX, NU>> helper_;
+  std::vector<State> pair_states_;
+  std::vector<Control> pair_controls_;
   // Feasibility-driven DDP (Mastalli et al. 2020): while the states are a guess, not a
   // rollout, gaps_[k] = F(x_{k-1}, u_{k-1}) - x_k (gaps_[0] = 0, x_0 is given). The
   // backward pass then stores Vx_, Vxx_ for the gaps' share of the expected decrease,
@@ -115,11 +137,32 @@ class IlqgSolver {
   IlqgResult<NX, NU> result_;
 };
 
+// The clone of the plant for a worker, made at its first use, when work is worth
+// offering and a worker is idle to take it; else null, and everything runs here.
+template <int NX, int NU>
+Plant<NX, NU>* IlqgSolver<NX, NU>::helper() {
+  if (!offer_work_ || options_.pool->idle_workers() == 0) return nullptr;
+  if (!helper_) helper_ = dynamics_.clone();
+  return helper_.get();
+}
+
+template <int NX, int NU>
+void IlqgSolver<NX, NU>::linearize_range(Plant<NX, NU>& plant, int begin, int end) {
+  for (int k = begin; k < end; ++k) {
+    plant.linearize_at(k, result_.plan.states[k], result_.plan.controls[k], &A_[k], &B_[k]);
+  }
+}
+
 template <int NX, int NU>
 void IlqgSolver<NX, NU>::linearize_all() {
   const auto start = Clock::now();
-  for (int k = 0; k < n_; ++k) {
-    dynamics_.linearize_at(k, result_.plan.states[k], result_.plan.controls[k], &A_[k], &B_[k]);
+  if (Plant<NX, NU>* other = helper()) {
+    const int half = n_ / 2;
+    OfferedTask second_half(*options_.pool, [this, other, half] { linearize_range(*other, half, n_); });
+    linearize_range(dynamics_, 0, half);
+    second_half.join();
+  } else {
+    linearize_range(dynamics_, 0, n_);
   }
   result_.timing.derivatives_ms += ms_since(start);
 }
@@ -205,15 +248,15 @@ bool IlqgSolver<NX, NU>::backward_pass(ExpectedDecrease* expected) {
 }
 
 template <int NX, int NU>
-void IlqgSolver<NX, NU>::forward_pass(double alpha, std::vector<State>* states,
-                              std::vector<Control>* controls) {
+void IlqgSolver<NX, NU>::forward_pass(Plant<NX, NU>& plant, double alpha, std::vector<State>* states,
+                                      std::vector<Control>* controls) {
   const Trajectory<NX, NU>& plan = result_.plan;
   (*states)[0] = problem_.x0;
   for (int k = 0; k < n_; ++k) {
     const Control u = plan.controls[k] + alpha * feedforward_[k] +
                       gains_[k] * ((*states)[k] - plan.states[k]);
     (*controls)[k] = u.cwiseMax(problem_.lower).cwiseMin(problem_.upper);
-    const State next = dynamics_.step_at(k, (*states)[k], (*controls)[k]);
+    const State next = plant.step_at(k, (*states)[k], (*controls)[k]);
     if (feasible_) {
       (*states)[k + 1] = next;
     } else {
@@ -226,11 +269,12 @@ void IlqgSolver<NX, NU>::forward_pass(double alpha, std::vector<State>* states,
 // The model's decrease for a step alpha. With gaps (Mastalli et al. 2020, eq. 16 in
 // our signs) it adds what closing (alpha of) them is worth to the value function.
 template <int NX, int NU>
-double IlqgSolver<NX, NU>::predicted_decrease(const ExpectedDecrease& expected, double alpha) const {
+double IlqgSolver<NX, NU>::predicted_decrease(const ExpectedDecrease& expected, double alpha,
+                                              const std::vector<State>& trial_states) const {
   if (feasible_) return expected.at(alpha);
   double dv = 0.0;
   for (int k = 1; k <= n_; ++k) {
-    dv -= gaps_[k].dot(Vxx_[k] * (trial_states_[k] - result_.plan.states[k]));
+    dv -= gaps_[k].dot(Vxx_[k] * (trial_states[k] - result_.plan.states[k]));
   }
   return alpha * (expected.g1 + dv) + 0.5 * alpha * alpha * (expected.g2 - 2.0 * dv);
 }
@@ -243,25 +287,68 @@ bool IlqgSolver<NX, NU>::acceptable(double decrease, double predicted) const {
   return decrease > 0.0 && (predicted <= 0.0 || decrease > options_.armijo * predicted);
 }
 
+// The forward pass of step alpha on `plant` into the given buffers, judged. Touches
+// no other member, so that two run at once on two plants (feasible only: FDDP's
+// gapped pass also writes trial_next_).
+template <int NX, int NU>
+Trial IlqgSolver<NX, NU>::try_step(Plant<NX, NU>& plant, double alpha, const ExpectedDecrease& expected,
+                                   std::vector<State>* states, std::vector<Control>* controls) {
+  forward_pass(plant, alpha, states, controls);
+  Trial trial;
+  if (!all_finite(*states)) return trial;
+  trial.cost = cost_.total(*states, *controls);
+  trial.predicted = predicted_decrease(expected, alpha, *states);
+  trial.accepted = acceptable(result_.cost - trial.cost, trial.predicted);
+  return trial;
+}
+
+template <int NX, int NU>
+void IlqgSolver<NX, NU>::take_step(const Trial& trial, double alpha, double* new_cost) {
+  *new_cost = trial.cost;
+  accepted_alpha_ = alpha;
+  accepted_predicted_ = trial.predicted;
+}
+
 // Backtracking on alpha: accept the first step that lowers the true cost by at least a
-// fraction of what the quadratic model predicted. Never accepts a higher cost.
+// fraction of what the quadratic model predicted. Never accepts a higher cost. With a
+// helper the steps go in pairs, the second on a worker, and are judged in the same
+// order, so the accepted step is the serial one; the second is dropped unstarted, or
+// its result ignored, when the first is accepted.
 template <int NX, int NU>
 bool IlqgSolver<NX, NU>::line_search(const ExpectedDecrease& expected, double* new_cost) {
   const auto start = Clock::now();
   trial_states_.resize(n_ + 1);
   trial_controls_.resize(n_);
+  const int steps = options_.line_search_steps;
   bool accepted = false;
   double alpha = 1.0;
-  for (int step = 0; step < options_.line_search_steps && !accepted; ++step, alpha *= 0.5) {
-    forward_pass(alpha, &trial_states_, &trial_controls_);
-    if (!all_finite(trial_states_)) continue;
-    const double cost = cost_.total(trial_states_, trial_controls_);
-    const double predicted = predicted_decrease(expected, alpha);
-    accepted = acceptable(result_.cost - cost, predicted);
-    if (accepted) {
-      *new_cost = cost;
-      accepted_alpha_ = alpha;
-      accepted_predicted_ = predicted;
+  for (int step = 0; step < steps && !accepted; ++step, alpha *= 0.5) {
+    Plant<NX, NU>* other = feasible_ && step + 1 < steps ? helper() : nullptr;
+    Trial second;
+    std::optional<OfferedTask> offered;
+    if (other) {
+      pair_states_.resize(n_ + 1);
+      pair_controls_.resize(n_);
+      offered.emplace(*options_.pool, [&, half = 0.5 * alpha] {
+        second = try_step(*other, half, expected, &pair_states_, &pair_controls_);
+      });
+    }
+    const Trial first = try_step(dynamics_, alpha, expected, &trial_states_, &trial_controls_);
+    if (first.accepted) {
+      if (offered) offered->cancel();
+      take_step(first, alpha, new_cost);
+      accepted = true;
+      break;
+    }
+    if (!offered) continue;
+    offered->join();
+    ++step;
+    alpha *= 0.5;
+    if (second.accepted) {
+      trial_states_.swap(pair_states_);
+      trial_controls_.swap(pair_controls_);
+      take_step(second, alpha, new_cost);
+      accepted = true;
     }
   }
   result_.timing.line_search_ms += ms_since(start);
@@ -273,7 +360,7 @@ bool IlqgSolver<NX, NU>::line_search(const ExpectedDecrease& expected, double* n
 template <int NX, int NU>
 bool IlqgSolver<NX, NU>::model_sees_convergence(const ExpectedDecrease& expected) const {
   if (!options_.cost_test_needs_full_step_model) return true;
-  return predicted_decrease(expected, 1.0) < options_.cost_tolerance * std::abs(result_.cost);
+  return predicted_decrease(expected, 1.0, trial_states_) < options_.cost_tolerance * std::abs(result_.cost);
 }
 
 // Tassa's measure of the step's size: the largest feedforward relative to the control.
@@ -360,6 +447,7 @@ IlqgResult<NX, NU> IlqgSolver<NX, NU>::solve(const std::vector<Control>& initial
   Trajectory<NX, NU>& plan = result_.plan;
   const bool finite = initialise(initial_controls, initial_states);
   result_.timing.rollout_ms = ms_since(start_time);
+  offer_work_ = options_.pool && result_.timing.rollout_ms >= options_.pool_min_rollout_ms;
   if (!finite) {
     finish(IlqgTermination::kNonFiniteStart, false);
     result_.solve_ms = ms_since(start_time);

@@ -47,7 +47,9 @@ void ThreadPool::work() {
     std::function<void()> task;
     {
       std::unique_lock<std::mutex> lock(mutex_);
+      idle_.fetch_add(1, std::memory_order_relaxed);
       queued_.wait(lock, [&] { return stopping_ || !tasks_.empty(); });
+      idle_.fetch_sub(1, std::memory_order_relaxed);
       if (tasks_.empty()) return;  // stopping, and nothing left to do
       task = std::move(tasks_.front());
       tasks_.pop_front();

@@ -9,6 +9,7 @@
 // deadlock, and a pool of size 0 runs everything on the waiting thread.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -27,12 +28,15 @@ class ThreadPool {
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   int workers() const { return static_cast<int>(threads_.size()); }
+  // Workers waiting for a task right now (a hint: one may be taken the next moment).
+  int idle_workers() const { return idle_.load(std::memory_order_relaxed); }
 
   // The process's pool: one worker per hardware thread.
   static ThreadPool& shared();
 
  private:
   friend class TaskGroup;
+  friend class OfferedTask;
   void push(std::function<void()> task);
   bool run_one();  // runs one queued task on the calling thread; false if none was queued
   void work();
@@ -41,6 +45,7 @@ class ThreadPool {
   std::condition_variable queued_;
   std::deque<std::function<void()>> tasks_;
   bool stopping_ = false;
+  std::atomic<int> idle_{0};
   std::vector<std::thread> threads_;
 };
 

@@ -1,0 +1,215 @@
+// Work a solve offers to the pool (engine/offered_task.h) and the solver that offers
+// it (IlqgOptions::pool): a worker runs an offered task or the owner takes it back,
+// never both, and a solve that shares its derivatives and line-search trials with a
+// worker gives the serial solve to the bit. In test_planner, so ThreadSanitizer runs
+// it too: the solver's two threads must share nothing but what they read.
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "../engine/paper_problem.h"
+#include "ankle/ilqg.h"
+#include "ankle/mujoco_dynamics.h"
+#include "engine/offered_task.h"
+#include "engine/thread_pool.h"
+
+namespace has {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Blocks the pool's only worker until released, so that an offer stays queued.
+class BusyWorker {
+ public:
+  explicit BusyWorker(ThreadPool& pool) : group_(pool) {
+    group_.run([this] {
+      started_ = true;
+      while (!released_) std::this_thread::sleep_for(1ms);
+    });
+    while (!started_) std::this_thread::sleep_for(1ms);
+  }
+  ~BusyWorker() {
+    released_ = true;
+    group_.wait();
+  }
+
+ private:
+  std::atomic<bool> started_{false}, released_{false};
+  TaskGroup group_;
+};
+
+// Catches an owner that waits for a worker that never comes (a busy pool), and a body
+// that runs twice or on a worker after it was taken back.
+TEST(OfferedTask, TheOwnerRunsItWhenNoWorkerHasStartedIt) {
+  ThreadPool pool(1);
+  std::atomic<int> runs{0};
+  std::thread::id ran_on;
+  {
+    BusyWorker busy(pool);
+    OfferedTask task(pool, [&] {
+      ++runs;
+      ran_on = std::this_thread::get_id();
+    });
+    task.join();
+    EXPECT_EQ(runs.load(), 1);
+    EXPECT_EQ(ran_on, std::this_thread::get_id());
+  }  // the worker is free now and pops the stale entry
+  TaskGroup drain(pool);
+  drain.run([] {});
+  drain.wait();
+  EXPECT_EQ(runs.load(), 1);
+}
+
+TEST(OfferedTask, ACancelledTaskNeverRuns) {
+  ThreadPool pool(1);
+  std::atomic<int> runs{0};
+  {
+    BusyWorker busy(pool);
+    OfferedTask task(pool, [&] { ++runs; });
+    EXPECT_FALSE(task.cancel());
+  }
+  TaskGroup drain(pool);
+  drain.run([] {});
+  drain.wait();
+  EXPECT_EQ(runs.load(), 0);
+}
+
+// Catches a cancel or join that returns while the worker is still writing, and a
+// cancel that hides that the body ran.
+TEST(OfferedTask, AStartedTaskIsWaitedForAndReported) {
+  ThreadPool pool(1);
+  std::atomic<bool> started{false};
+  int written = 0;  // plain: TSan sees a race if cancel() returns before the write
+  OfferedTask task(pool, [&] {
+    started = true;
+    std::this_thread::sleep_for(20ms);
+    written = 7;
+  });
+  while (!started) std::this_thread::sleep_for(1ms);
+  EXPECT_TRUE(task.cancel());
+  EXPECT_EQ(written, 7);
+}
+
+// A plant that counts the steps and linearisations its clones make: the work the
+// solver split off (a worker's, or the owner's when it took the offer back).
+class CloneCounting final : public DynamicsModel {
+ public:
+  struct Counts {
+    std::atomic<long> steps{0}, linearizations{0};
+  };
+  CloneCounting(std::unique_ptr<DynamicsModel> inner, Counts* counts) : inner_(std::move(inner)), counts_(counts) {}
+  State step(const State& x, const Control& u) override {
+    if (counts_) ++counts_->steps;
+    return inner_->step(x, u);
+  }
+  void linearize(const State& x, const Control& u, StateMatrix* A, ControlMatrix* B) override {
+    if (counts_) ++counts_->linearizations;
+    inner_->linearize(x, u, A, B);
+  }
+  double dt() const override { return inner_->dt(); }
+  void set_slack(SlackLaw law, double width) override { inner_->set_slack(law, width); }
+  std::unique_ptr<DynamicsModel> clone_model() const override {
+    return std::make_unique<CloneCounting>(inner_->clone_model(), clone_counts_);
+  }
+  void count_clones_in(Counts* counts) { clone_counts_ = counts; }
+
+ private:
+  std::unique_ptr<DynamicsModel> inner_;
+  Counts* counts_;                  // null for the original: only clones count
+  Counts* clone_counts_ = nullptr;
+};
+
+void expect_identical(const IlqgResult& a, const IlqgResult& b) {
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.termination, b.termination);
+  EXPECT_EQ(a.cost_history, b.cost_history);
+  ASSERT_EQ(a.accepted_steps.size(), b.accepted_steps.size());
+  for (std::size_t k = 0; k < a.accepted_steps.size(); ++k) {
+    EXPECT_EQ(a.accepted_steps[k].alpha, b.accepted_steps[k].alpha) << k;
+  }
+  ASSERT_EQ(a.plan.states.size(), b.plan.states.size());
+  for (std::size_t k = 0; k < a.plan.controls.size(); ++k) {
+    EXPECT_EQ(a.plan.controls[k], b.plan.controls[k]) << k;
+    EXPECT_EQ(a.plan.gains[k], b.plan.gains[k]) << k;
+    EXPECT_EQ(a.plan.states[k + 1], b.plan.states[k + 1]) << k;
+  }
+}
+
+// The number of accepted steps shorter than the full step whose alpha was odd in the
+// pairs (1/2, 1/8, ...: the second trial of a pair, the worker's).
+int second_of_pair(const IlqgResult& r) {
+  int count = 0;
+  for (const AcceptedStep& s : r.accepted_steps) {
+    const int halvings = static_cast<int>(std::lround(-std::log2(s.alpha)));
+    count += halvings % 2 == 1;
+  }
+  return count;
+}
+
+// Case 1 hybrid under the hard law: many failed line searches (all 12 trials, six
+// pairs) and steps accepted at either trial of a pair. A pair judged out of order, a
+// worker's trial left in the wrong buffers, a half of the derivatives missed or done
+// on the wrong knots, or a clone that differs from the plant changes the iterates.
+// pool_min_rollout_ms = 0 makes the analytic plant share its work too.
+TEST(ParallelSolve, SharingWithAWorkerGivesTheSerialSolveBitForBit) {
+  ThreadPool pool(1);
+  CloneCounting::Counts split_off;
+  CloneCounting dynamics(std::make_unique<AnalyticDynamics>(test::analytic_dynamics(SlackLaw::kHard, 0.01)),
+                         nullptr);
+  dynamics.count_clones_in(&split_off);
+  const OptimalControlProblem problem = test::paper_problem(test::kCase1, ActuatorSet::kHybrid);
+  IlqgOptions serial;
+  serial.max_iterations = 60;
+  IlqgOptions shared = serial;
+  shared.pool = &pool;
+  shared.pool_min_rollout_ms = 0.0;
+  const IlqgResult a = solve_ilqg(dynamics, problem, test::zero_controls(), serial);
+  const IlqgResult b = solve_ilqg(dynamics, problem, test::zero_controls(), shared);
+  expect_identical(b, a);
+  // The split path was taken: the clone rolled out trials and linearised knots.
+  EXPECT_GT(split_off.steps.load(), 0);
+  EXPECT_GT(split_off.linearizations.load(), 0);
+  EXPECT_GT(second_of_pair(a), 0);  // the worker's trials were the accepted ones at times
+  EXPECT_LT(a.accepted_steps.size(), static_cast<std::size_t>(a.iterations));  // and failures
+}
+
+// The feasibility-driven start: the gapped iterations keep a serial line search (their
+// trials write shared gap state), the derivatives are still shared.
+TEST(ParallelSolve, AFeasibilityDrivenSolveSharedIsTheSerialOne) {
+  ThreadPool pool(1);
+  AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  const OptimalControlProblem problem = test::paper_problem(test::kCase2, ActuatorSet::kHybrid);
+  std::vector<State> line(test::kHorizon + 1);
+  for (int k = 0; k <= test::kHorizon; ++k) line[k] = (1.0 - k / double(test::kHorizon)) * test::kCase2;
+  IlqgOptions serial;
+  serial.max_iterations = 40;
+  IlqgOptions shared = serial;
+  shared.pool = &pool;
+  shared.pool_min_rollout_ms = 0.0;
+  const IlqgResult a = solve_fddp(dynamics, problem, line, test::zero_controls(), serial);
+  const IlqgResult b = solve_fddp(dynamics, problem, line, test::zero_controls(), shared);
+  expect_identical(b, a);
+  ASSERT_FALSE(a.accepted_steps.empty());
+  EXPECT_FALSE(a.accepted_steps.front().feasible);  // it did start gapped
+}
+
+// The back-end the pool is for: MuJoCo's finite differences on a clone of the model
+// (its own mjData) must equal those on the original.
+TEST(ParallelSolve, MujocoSolveSharedIsTheSerialOne) {
+  ThreadPool pool(1);
+  MujocoDynamics dynamics(test::ankle_model(), test::kDt);
+  const OptimalControlProblem problem = test::paper_problem(test::kCase1, ActuatorSet::kHybrid);
+  IlqgOptions serial;
+  serial.max_iterations = 12;
+  IlqgOptions shared = serial;
+  shared.pool = &pool;
+  const IlqgResult a = solve_ilqg(dynamics, problem, test::zero_controls(), serial);
+  const IlqgResult b = solve_ilqg(dynamics, problem, test::zero_controls(), shared);
+  expect_identical(b, a);
+}
+
+}  // namespace
+}  // namespace has
