@@ -327,6 +327,7 @@ Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& r
   options.solve.ilqg.deadline = ilqg.deadline;
   options.solve.ilqg.cancel = ilqg.cancel;
   options.solve.ilqg.on_iteration = ilqg.on_iteration;
+  options.solve.ilqg.pool = ilqg.pool;  // pairs of neighbours while a worker idles
   std::unique_ptr<DynamicsModel> hard = dynamics.clone_model();
   hard->set_slack(SlackLaw::kHard, 0.0);
   Solved solved;
@@ -381,7 +382,7 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
   const std::vector<Candidate> candidates = distinct_first_schedules(reference, problem, std::move(chosen));
   PolishMemo memo(reference, problem);
   PolishMemo* const shared = options.share_polish_solves ? &memo : nullptr;
-  PolishPaths paths(static_cast<int>(candidates.size()));
+  PolishPaths paths(static_cast<int>(candidates.size()), &pool);
   auto label_of = [&](std::size_t k) { return "mode polish of " + candidates[k].label; };
   std::vector<Solved> polished(candidates.size());
   std::mutex mutex;  // the anytime publication of a polish that beats the best so far

@@ -7,8 +7,9 @@
 
 namespace has {
 
-PolishPaths::PolishPaths(int polishes)
-    : paths_(static_cast<std::size_t>(std::max(polishes, 0))), done_(paths_.size(), false), joined_(paths_.size(), -1) {}
+PolishPaths::PolishPaths(int polishes, ThreadPool* pool)
+    : pool_(pool),
+      paths_(static_cast<std::size_t>(std::max(polishes, 0))), done_(paths_.size(), false), joined_(paths_.size(), -1) {}
 
 void PolishPaths::check(int k) const {
   if (k < 0 || k >= static_cast<int>(paths_.size())) {
@@ -25,9 +26,14 @@ int PolishPaths::join(int k, const PolishPoint& point) {
   check(k);
   std::unique_lock<std::mutex> lock(mutex_);
   const int last = k - kGap;  // the latest polish k may join
-  finished_.wait(lock, [&] {
+  const auto earlier_done = [&] {
     return std::all_of(done_.begin(), done_.begin() + std::max(last + 1, 0), [](bool d) { return d; });
-  });
+  };
+  if (pool_) {
+    pool_->wait_running_offers(lock, finished_, earlier_done);
+  } else {
+    finished_.wait(lock, earlier_done);
+  }
   for (int j = 0; j <= last; ++j) {
     const std::map<TautSchedule, Passed>& path = paths_[static_cast<std::size_t>(j)];
     const auto it = path.find(point.schedule);

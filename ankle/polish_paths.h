@@ -17,7 +17,8 @@
 // may run at once on the pool's two threads, so neither waits for the other; the
 // polishes queued before them started earlier (the pool is first in, first out) and
 // never wait on a later one, so the wait ends. Each polish must call done() however it
-// ends, or those after it wait forever.
+// ends, or those after it wait forever. A waiting polish runs only offers (which wait
+// on nothing), so helping adds no wait of its own.
 #pragma once
 
 #include <condition_variable>
@@ -27,6 +28,7 @@
 
 #include "ankle/schedule_polish.h"
 #include "ankle/scheduled_dynamics.h"
+#include "engine/thread_pool.h"
 
 namespace has {
 
@@ -38,7 +40,9 @@ class PolishPaths {
   // fixed-schedule solves' cost tolerance (SchedulePolishOptions::default_solve).
   static constexpr double kSameCost = 1e-9;
 
-  explicit PolishPaths(int polishes);
+  // While a polish waits it runs the pool's offers (the other polishes' neighbour
+  // solves), if given one.
+  explicit PolishPaths(int polishes, ThreadPool* pool = nullptr);
   PolishPaths(const PolishPaths&) = delete;
   PolishPaths& operator=(const PolishPaths&) = delete;
 
@@ -59,6 +63,7 @@ class PolishPaths {
   void check(int k) const;
   static bool covers(const Passed& earlier, const PolishPoint& point);
 
+  ThreadPool* const pool_;  // or null
   mutable std::mutex mutex_;
   std::condition_variable finished_;
   std::vector<std::map<TautSchedule, Passed>> paths_;  // each polish's incumbents

@@ -9,6 +9,8 @@
 #include <string>
 
 #include "ankle/ilqg.h"
+#include "engine/offered_task.h"
+#include "engine/thread_pool.h"
 
 namespace has {
 namespace {
@@ -126,6 +128,20 @@ TautSchedule flipped(TautSchedule schedule, const Move& move) {
   return schedule;
 }
 
+// The schedules a scan of `moves` solves, in its order: each move's flip of `base`,
+// less those visited before (e.g. undoing the last move) or met earlier in the scan.
+std::vector<TautSchedule> scan_order(const TautSchedule& base, const std::vector<Move>& moves,
+                                     const std::set<TautSchedule>& visited) {
+  std::vector<TautSchedule> order;
+  std::set<TautSchedule> seen;
+  for (const Move& move : moves) {
+    TautSchedule next = flipped(base, move);
+    if (visited.count(next) || !seen.insert(next).second) continue;
+    order.push_back(std::move(next));
+  }
+  return order;
+}
+
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
@@ -148,41 +164,69 @@ class Polisher {
   const PlantParameters& plant() const { return hard_.parameters(); }
   bool budget_left() const { return result_.solves < options_.max_solves && !stop_; }
   int solves_left() const { return options_.max_solves - result_.solves; }
+  void count_offer() { ++result_.offered_ahead; }
+  // The pool to hand a solve to, while one of its workers is idle; else null.
+  ThreadPool* idle_pool() const {
+    ThreadPool* pool = options_.solve.ilqg.pool;
+    return pool && pool->idle_workers() > 0 ? pool : nullptr;
+  }
 
   // Solves `schedule` from `controls`, with or without the rows (or finds the answer
   // in the memo: a repeat counts as a solve, so the budget runs out where it would);
   // keeps the cheapest.
   Tried solve(const TautSchedule& schedule, const std::vector<Control>& controls, bool rows) {
-    Tried t{schedule, {}, INFINITY};
-    ++result_.solves;
+    return record(compute(schedule, controls, rows, nullptr));
+  }
+
+  // A solve, or the memo's answer, without the bookkeeping: it touches nothing of the
+  // polisher but what it reads, so it may run on another thread. A set `abandon`
+  // stops it (its answer is then neither kept nor memoised).
+  struct Computed {
+    Tried tried;
+    bool repeat = false;
+  };
+  Computed compute(const TautSchedule& schedule, const std::vector<Control>& controls, bool rows,
+                   const std::atomic<bool>* abandon) const {
+    Computed c{{schedule, {}, INFINITY}, false};
     if (const std::shared_ptr<const PolishSolve> known = memo_ ? memo_->find(schedule, controls, rows) : nullptr) {
-      t.solve = known->solve;
-      t.cost = known->cost;
-      ++result_.repeats;
+      c.tried.solve = known->solve;
+      c.tried.cost = known->cost;
+      c.repeat = true;
     } else {
-      solve_anew(rows, controls, &t);
-      if (memo_ && !stopped(t.solve.solve)) {
-        memo_->insert(schedule, controls, rows, std::make_shared<const PolishSolve>(PolishSolve{t.solve, t.cost}));
+      solve_anew(rows, controls, abandon, &c.tried);
+      if (memo_ && !stopped(c.tried.solve.solve)) {
+        memo_->insert(schedule, controls, rows, std::make_shared<const PolishSolve>(PolishSolve{c.tried.solve, c.tried.cost}));
       }
     }
+    return c;
+  }
+
+  // Counts a computed solve, in the order of the serial scan, and keeps the cheapest.
+  Tried record(Computed c) {
+    ++result_.solves;
+    result_.repeats += c.repeat;
+    Tried& t = c.tried;
     result_.iterations += t.solve.inner_iterations;
     stop_ |= stopped(t.solve.solve);
     if (t.cost < result_.cost) {
       result_.cost = t.cost;
       result_.controls = t.solve.solve.plan.controls;
     }
-    return t;
+    return std::move(t);
   }
 
-  void solve_anew(bool rows, const std::vector<Control>& controls, Tried* t) {
+  void solve_anew(bool rows, const std::vector<Control>& controls, const std::atomic<bool>* abandon,
+                  Tried* t) const {
     ScheduledDynamics scheduled(hard_.parameters(), hard_.scheme(), hard_.dt(), t->schedule);
     engine::AugmentedLagrangianOptions o = options_.solve;
     o.violation_tolerance = 0.1 * options_.margin;
     if (!rows) o.max_outer_iterations = 1;
+    o.ilqg.abandon = abandon;
     t->solve = engine::solve_augmented_lagrangian(
         scheduled, problem_.engine_problem(),
         rows ? schedule_rows(plant(), t->schedule, options_.margin) : std::vector<Row>{}, controls, o);
-    t->cost = hard_cost(hard_, problem_, t->solve.solve.plan.controls);
+    AnalyticDynamics hard = hard_;  // its own copy: this may run on another thread
+    t->cost = hard_cost(hard, problem_, t->solve.solve.plan.controls);
     if (!std::isfinite(t->cost)) t->cost = INFINITY;
   }
 
@@ -258,24 +302,51 @@ SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const Optimal
   Tried incumbent = polisher.solve(first, controls, true);
   if (stop && stop({incumbent.schedule, incumbent.cost, polisher.solves_left(), 0})) return polisher.finish(0, true);
   std::set<TautSchedule> visited = {incumbent.schedule};
+  const auto cheaper = [&](const Tried& t) { return t.cost < incumbent.cost * (1.0 - 1e-9); };
   int kept = 0;
   bool moved = true;
   while (moved && polisher.budget_left()) {
     moved = false;
-    for (const Move& move : neighbours(polisher.plant(), incumbent, options)) {
-      if (!polisher.budget_left()) break;
-      TautSchedule next = flipped(incumbent.schedule, move);
-      if (!visited.insert(next).second) continue;  // e.g. undoing the last move
-      Tried tried = polisher.solve(next, incumbent.solve.solve.plan.controls, true);
-      if (tried.cost < incumbent.cost * (1.0 - 1e-9)) {
-        incumbent = std::move(tried);
-        ++kept;
-        if (stop && stop({incumbent.schedule, incumbent.cost, polisher.solves_left(), 0})) {
-          return polisher.finish(kept, true);
-        }
-        moved = true;
-        break;
+    const std::vector<TautSchedule> order =
+        scan_order(incumbent.schedule, neighbours(polisher.plant(), incumbent, options), visited);
+    const std::vector<Control>& from = incumbent.solve.solve.plan.controls;
+    // First improvement in the scan's order. While a worker idles the neighbours go in
+    // pairs, the second solved there, judged in the same order: the polish is the
+    // serial one. A pair's second is waited for before the incumbent changes.
+    for (std::size_t i = 0; i < order.size() && polisher.budget_left(); ++i) {
+      visited.insert(order[i]);
+      Polisher::Computed second;
+      std::atomic<bool> abandon{false};  // the pair's second is not wanted after all
+      std::optional<OfferedTask> ahead;
+      if (ThreadPool* pool = i + 1 < order.size() && polisher.solves_left() >= 2 ? polisher.idle_pool() : nullptr) {
+        ahead.emplace(*pool, [&, j = i + 1] { second = polisher.compute(order[j], from, true, &abandon); });
+        polisher.count_offer();
       }
+      const auto drop_ahead = [&] {
+        abandon = true;
+        if (ahead) ahead->cancel();
+      };
+      Tried tried = polisher.solve(order[i], from, true);
+      if (cheaper(tried)) {
+        drop_ahead();
+      } else {
+        if (!ahead) continue;
+        if (!polisher.budget_left()) {
+          drop_ahead();
+          break;
+        }
+        visited.insert(order[++i]);
+        ahead->join();
+        tried = polisher.record(std::move(second));
+        if (!cheaper(tried)) continue;
+      }
+      incumbent = std::move(tried);
+      ++kept;
+      if (stop && stop({incumbent.schedule, incumbent.cost, polisher.solves_left(), 0})) {
+        return polisher.finish(kept, true);
+      }
+      moved = true;
+      break;
     }
   }
   return polisher.finish(kept);

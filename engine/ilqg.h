@@ -38,6 +38,9 @@ struct IlqgOptions {
   double armijo = 1e-4;              // accept a step that gains this fraction of the predicted decrease
   int line_search_steps = 12;        // alpha = 1, 1/2, ..., 2^-11
   const std::atomic<bool>* cancel = nullptr;  // a set flag stops the solve at the next iteration
+  // A second such flag, for a solve that two parties may stop: a speculative solve is
+  // dropped by its owner (abandon) and still stops when the plan is cancelled.
+  const std::atomic<bool>* abandon = nullptr;
   // The solve stops at the first iteration past this instant (a plan's time budget).
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   // Given a pool: while one of its workers is idle, each iteration's derivatives go in

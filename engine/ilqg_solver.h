@@ -459,7 +459,8 @@ IlqgResult<NX, NU> IlqgSolver<NX, NU>::solve(const std::vector<Control>& initial
   bool need_derivatives = true;
   IlqgTermination reason = IlqgTermination::kMaxIterations;
   while (result_.iterations < options_.max_iterations) {
-    if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) {
+    if ((options_.cancel && options_.cancel->load(std::memory_order_relaxed)) ||
+        (options_.abandon && options_.abandon->load(std::memory_order_relaxed))) {
       reason = IlqgTermination::kCancelled;
       break;
     }

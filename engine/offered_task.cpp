@@ -18,7 +18,7 @@ struct OfferedTask::Shared {
 
 OfferedTask::OfferedTask(ThreadPool& pool, std::function<void()> body) : shared_(std::make_shared<Shared>()) {
   shared_->body = std::move(body);
-  pool.push([shared = shared_] {
+  pool.push_offer([shared = shared_] {
     int offered = Shared::kOffered;
     if (!shared->state.compare_exchange_strong(offered, Shared::kWorking)) return;
     shared->body();

@@ -3,6 +3,18 @@
 #include <chrono>
 
 namespace has {
+namespace {
+
+// A sleeping waiter counts as idle: an offer queued now reaches it at its next wake-up.
+struct CountedIdle {
+  std::atomic<int>& idle;
+  explicit CountedIdle(std::atomic<int>& i) : idle(i) { idle.fetch_add(1, std::memory_order_relaxed); }
+  ~CountedIdle() { idle.fetch_sub(1, std::memory_order_relaxed); }
+};
+
+constexpr auto kPoll = std::chrono::milliseconds(1);
+
+}  // namespace
 
 ThreadPool::ThreadPool(int workers) {
   for (int k = 0; k < workers; ++k) threads_.emplace_back([this] { work(); });
@@ -30,31 +42,66 @@ void ThreadPool::push(std::function<void()> task) {
   queued_.notify_one();
 }
 
-bool ThreadPool::run_one() {
-  std::function<void()> task;
+void ThreadPool::push_offer(std::function<void()> offer) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (tasks_.empty()) return false;
-    task = std::move(tasks_.front());
-    tasks_.pop_front();
+    offers_.push_back(std::move(offer));
   }
-  task();
+  queued_.notify_one();
+}
+
+bool ThreadPool::take(std::function<void()>* job, bool offers_only) {
+  std::deque<std::function<void()>>* from = !offers_.empty() ? &offers_ : offers_only ? nullptr : &tasks_;
+  if (from == nullptr || from->empty()) return false;
+  *job = std::move(from->front());
+  from->pop_front();
   return true;
+}
+
+bool ThreadPool::run_one() {
+  std::function<void()> job;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!take(&job, false)) return false;
+  }
+  job();
+  return true;
+}
+
+bool ThreadPool::run_offer() {
+  std::function<void()> job;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!take(&job, true)) return false;
+  }
+  job();
+  return true;
+}
+
+void ThreadPool::wait_running_offers(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
+                                     const std::function<bool()>& done) {
+  while (!done()) {
+    lock.unlock();
+    const bool ran = run_offer();
+    lock.lock();
+    if (ran) continue;
+    const CountedIdle idle(idle_);
+    cv.wait_for(lock, kPoll, done);
+  }
 }
 
 void ThreadPool::work() {
   for (;;) {
-    std::function<void()> task;
+    std::function<void()> job;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      idle_.fetch_add(1, std::memory_order_relaxed);
-      queued_.wait(lock, [&] { return stopping_ || !tasks_.empty(); });
-      idle_.fetch_sub(1, std::memory_order_relaxed);
-      if (tasks_.empty()) return;  // stopping, and nothing left to do
-      task = std::move(tasks_.front());
-      tasks_.pop_front();
+      {
+        const CountedIdle idle(idle_);
+        queued_.wait(lock, [&] { return stopping_ || !tasks_.empty() || !offers_.empty(); });
+      }
+      if (!take(&job, false)) return;  // stopping, and nothing left to do
     }
-    task();
+    job();
   }
 }
 
@@ -80,7 +127,8 @@ void TaskGroup::wait() {
     }
     if (pool_.run_one()) continue;
     std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait_for(lock, std::chrono::milliseconds(1), [&] { return pending_ == 0; });
+    const CountedIdle idle(pool_.idle_);
+    done_.wait_for(lock, kPoll, [&] { return pending_ == 0; });
   }
 }
 

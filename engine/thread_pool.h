@@ -7,6 +7,10 @@
 // of the group's tasks have finished. A waiting thread runs queued tasks itself (any
 // group's) instead of sleeping, so a task may wait on a group of its own without
 // deadlock, and a pool of size 0 runs everything on the waiting thread.
+//
+// Offers (engine/offered_task.h) queue apart and go first: small pieces of a running
+// solve that never wait on anything. A thread that must wait for something else may
+// run offers meanwhile (wait_running_offers), and counts as idle while it sleeps.
 #pragma once
 
 #include <atomic>
@@ -28,8 +32,16 @@ class ThreadPool {
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   int workers() const { return static_cast<int>(threads_.size()); }
-  // Workers waiting for a task right now (a hint: one may be taken the next moment).
+  // Threads that would take an offer now: workers waiting for a task, and threads
+  // asleep in TaskGroup::wait() or wait_running_offers() (a hint: one may be busy the
+  // next moment, and then the offer's owner takes it back).
   int idle_workers() const { return idle_.load(std::memory_order_relaxed); }
+
+  // Waits on `cv` (with `lock` held, as std::condition_variable::wait) until `done()`,
+  // running queued offers meanwhile. Offers never wait, so this never waits behind a
+  // task that waits on the caller.
+  void wait_running_offers(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
+                           const std::function<bool()>& done);
 
   // The process's pool: one worker per hardware thread.
   static ThreadPool& shared();
@@ -38,12 +50,16 @@ class ThreadPool {
   friend class TaskGroup;
   friend class OfferedTask;
   void push(std::function<void()> task);
-  bool run_one();  // runs one queued task on the calling thread; false if none was queued
+  void push_offer(std::function<void()> offer);
+  bool run_one();    // runs one queued offer or task on the calling thread; false if none
+  bool run_offer();  // runs one queued offer on the calling thread; false if none
+  bool take(std::function<void()>* job, bool offers_only);  // with mutex_ held
   void work();
 
   std::mutex mutex_;
   std::condition_variable queued_;
   std::deque<std::function<void()>> tasks_;
+  std::deque<std::function<void()>> offers_;
   bool stopping_ = false;
   std::atomic<int> idle_{0};
   std::vector<std::thread> threads_;

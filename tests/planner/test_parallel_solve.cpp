@@ -5,6 +5,8 @@
 // it too: the solver's two threads must share nothing but what they read.
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -12,6 +14,7 @@
 #include "../engine/paper_problem.h"
 #include "ankle/ilqg.h"
 #include "ankle/mujoco_dynamics.h"
+#include "ankle/schedule_polish.h"
 #include "engine/offered_task.h"
 #include "engine/thread_pool.h"
 
@@ -121,6 +124,37 @@ class CloneCounting final : public DynamicsModel {
   Counts* clone_counts_ = nullptr;
 };
 
+// Catches a waiter that never runs offers (or only tasks), and an idle count that
+// misses a sleeping waiter, which would keep every offer from being made.
+TEST(ThreadPool, AThreadWaitingForSomethingElseRunsOffersAndCountsAsIdle) {
+  ThreadPool pool(0);
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool finished = false;
+  std::thread::id waiter_id, ran_on;
+  std::thread waiter([&] {
+    waiter_id = std::this_thread::get_id();
+    std::unique_lock<std::mutex> lock(mutex);
+    pool.wait_running_offers(lock, cv, [&] { return finished; });
+  });
+  while (pool.idle_workers() == 0) std::this_thread::sleep_for(1ms);
+  std::atomic<bool> started{false};
+  OfferedTask task(pool, [&] {
+    ran_on = std::this_thread::get_id();
+    started = true;
+  });
+  while (!started) std::this_thread::sleep_for(1ms);
+  task.join();
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    finished = true;
+  }
+  cv.notify_all();
+  waiter.join();
+  EXPECT_EQ(ran_on, waiter_id);
+  EXPECT_NE(ran_on, std::this_thread::get_id());
+}
+
 void expect_identical(const IlqgResult& a, const IlqgResult& b) {
   EXPECT_EQ(a.cost, b.cost);
   EXPECT_EQ(a.iterations, b.iterations);
@@ -209,6 +243,33 @@ TEST(ParallelSolve, MujocoSolveSharedIsTheSerialOne) {
   const IlqgResult a = solve_ilqg(dynamics, problem, test::zero_controls(), serial);
   const IlqgResult b = solve_ilqg(dynamics, problem, test::zero_controls(), shared);
   expect_identical(b, a);
+}
+
+// The mode polish's neighbours in pairs (SchedulePolishOptions, solve.ilqg.pool):
+// judged in the serial order, so the same neighbours are solved and the same
+// incumbents kept. A pair's second judged first, recorded when the first was kept, or
+// counted in the wrong place changes the cost, the solves or the iterations.
+TEST(ParallelSolve, AModePolishInPairsIsTheSerialOne) {
+  ThreadPool pool(1);
+  AnalyticDynamics hard = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  const OptimalControlProblem problem = test::paper_problem(test::kCase1, ActuatorSet::kPneumaticOnly);
+  const std::vector<Control> controls(test::kHorizon, Control(0.45, 0.15, 0.0));
+  SchedulePolishOptions serial;
+  serial.max_solves = 8;
+  SchedulePolishOptions paired = serial;
+  paired.solve.ilqg.pool = &pool;
+  const SchedulePolishResult a = polish_schedule(hard, problem, controls, serial);
+  while (pool.idle_workers() == 0) std::this_thread::sleep_for(1ms);
+  const SchedulePolishResult b = polish_schedule(hard, problem, controls, paired);
+  EXPECT_EQ(b.cost, a.cost);
+  EXPECT_EQ(b.controls, a.controls);
+  EXPECT_EQ(b.solves, a.solves);
+  EXPECT_EQ(b.iterations, a.iterations);
+  EXPECT_EQ(b.flips_kept, a.flips_kept);
+  EXPECT_EQ(a.offered_ahead, 0);
+  EXPECT_GT(b.offered_ahead, 0);
+  EXPECT_GT(a.flips_kept, 0);               // an incumbent changed,
+  EXPECT_GT(a.solves, a.flips_kept + 1);    // and neighbours were rejected too
 }
 
 }  // namespace
