@@ -280,7 +280,7 @@ class Outcome {
 IlqgOptions with_hooks(const EscapeOptions& options, const PlanHooks& hooks,
                        Clock::time_point start, const std::string& label) {
   IlqgOptions ilqg = options.ilqg;
-  // A solve shares its derivatives and trials with an idle worker of the plan's pool
+  // A solve shares its derivatives and trials with an idle core of the plan's pool
   // (the tail of a plan, when fewer solves than workers are left); the plan is the same.
   if (!ilqg.pool) ilqg.pool = hooks.pool ? hooks.pool : &ThreadPool::shared();
   if (options.budget_ms > 0.0) {
@@ -327,7 +327,7 @@ Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& r
   options.solve.ilqg.deadline = ilqg.deadline;
   options.solve.ilqg.cancel = ilqg.cancel;
   options.solve.ilqg.on_iteration = ilqg.on_iteration;
-  options.solve.ilqg.pool = ilqg.pool;  // pairs of neighbours while a worker idles
+  options.solve.ilqg.pool = ilqg.pool;  // pairs of neighbours while a core idles
   std::unique_ptr<DynamicsModel> hard = dynamics.clone_model();
   hard->set_slack(SlackLaw::kHard, 0.0);
   Solved solved;

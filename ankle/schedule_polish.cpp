@@ -165,10 +165,10 @@ class Polisher {
   bool budget_left() const { return result_.solves < options_.max_solves && !stop_; }
   int solves_left() const { return options_.max_solves - result_.solves; }
   void count_offer() { ++result_.offered_ahead; }
-  // The pool to hand a solve to, while one of its workers is idle; else null.
+  // The pool to hand a solve to, while it has an idle core; else null.
   ThreadPool* idle_pool() const {
     ThreadPool* pool = options_.solve.ilqg.pool;
-    return pool && pool->idle_workers() > 0 ? pool : nullptr;
+    return pool && pool->has_idle_core() ? pool : nullptr;
   }
 
   // Solves `schedule` from `controls`, with or without the rows (or finds the answer
@@ -310,7 +310,7 @@ SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const Optimal
     const std::vector<TautSchedule> order =
         scan_order(incumbent.schedule, neighbours(polisher.plant(), incumbent, options), visited);
     const std::vector<Control>& from = incumbent.solve.solve.plan.controls;
-    // First improvement in the scan's order. While a worker idles the neighbours go in
+    // First improvement in the scan's order. While a core idles the neighbours go in
     // pairs, the second solved there, judged in the same order: the polish is the
     // serial one. A pair's second is waited for before the incumbent changes.
     for (std::size_t i = 0; i < order.size() && polisher.budget_left(); ++i) {

@@ -52,7 +52,7 @@ struct SchedulePolishOptions {
   // both moved one knot earlier reached the best known (docs/optimality.md).
   bool handover_shifts = true;
   engine::AugmentedLagrangianOptions solve = default_solve();  // violation_tolerance: see margin
-  // With solve.ilqg.pool, while one of its threads idles the neighbours are solved in
+  // With solve.ilqg.pool, while it has an idle core the neighbours are solved in
   // pairs, the second there, and judged in the serial order: the same polish, sooner.
 
   // A fixed-mode optimum often holds the motor on its bound and a string on its edge,
@@ -76,7 +76,7 @@ struct SchedulePolishResult {
   int iterations = 0;             // ILQG iterations over every solve
   int flips_kept = 0;             // neighbour moves that lowered the cost
   bool joined = false;            // a PolishStop ended it at a schedule another polish had reached
-  // Neighbour solves offered to an idle worker as a pair's second (solve.ilqg.pool);
+  // Neighbour solves offered to an idle core as a pair's second (solve.ilqg.pool);
   // the count depends on timing, the polish does not.
   int offered_ahead = 0;
   double ms = 0.0;

@@ -43,13 +43,14 @@ struct IlqgOptions {
   const std::atomic<bool>* abandon = nullptr;
   // The solve stops at the first iteration past this instant (a plan's time budget).
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
-  // Given a pool: while one of its workers is idle, each iteration's derivatives go in
-  // two halves and its line-search trials in pairs (alpha, alpha / 2), one half or
-  // trial on that worker with a clone of the plant, the other on the solving thread
-  // (engine/offered_task.h). The result is the serial one to the bit: the trials are
-  // judged in the serial order. An offer costs microseconds, so this is done only for a
-  // plant whose initial rollout took at least pool_min_rollout_ms (MuJoCo's steps take
-  // about 0.2 ms a horizon, the analytic model's 5 us).
+  // Given a pool: while it has an idle core (ThreadPool::has_idle_core), each
+  // iteration's derivatives go in two halves and its line-search trials in pairs
+  // (alpha, alpha / 2), one half or trial on an idle thread with a clone of the plant,
+  // the other on the solving thread (engine/offered_task.h). The result is the serial
+  // one to the bit: the trials are judged in the serial order. An offer costs
+  // microseconds, so this is done only for a plant whose initial rollout took at least
+  // pool_min_rollout_ms (MuJoCo's steps take about 0.2 ms a horizon, the analytic
+  // model's 5 us).
   ThreadPool* pool = nullptr;
   double pool_min_rollout_ms = 0.05;
   // Called after every accepted iteration with (iterations so far, cost): progress for

@@ -138,10 +138,10 @@ class IlqgSolver {
 };
 
 // The clone of the plant for a worker, made at its first use, when work is worth
-// offering and a worker is idle to take it; else null, and everything runs here.
+// offering and a core is idle to take it; else null, and everything runs here.
 template <int NX, int NU>
 Plant<NX, NU>* IlqgSolver<NX, NU>::helper() {
-  if (!offer_work_ || options_.pool->idle_workers() == 0) return nullptr;
+  if (!offer_work_ || !options_.pool->has_idle_core()) return nullptr;
   if (!helper_) helper_ = dynamics_.clone();
   return helper_.get();
 }

@@ -14,9 +14,39 @@ struct CountedIdle {
 
 constexpr auto kPoll = std::chrono::milliseconds(1);
 
+// The jobs the calling thread is inside (a job may wait and run another).
+thread_local int jobs_here = 0;
+
+// While a thread runs a job it computes for the pool...
+struct CountedBusy {
+  std::atomic<int>& busy;
+  explicit CountedBusy(std::atomic<int>& b) : busy(b) {
+    busy.fetch_add(1, std::memory_order_relaxed);
+    ++jobs_here;
+  }
+  ~CountedBusy() {
+    --jobs_here;
+    busy.fetch_sub(1, std::memory_order_relaxed);
+  }
+};
+
+// ... except while it sleeps inside one.
+struct CountedRest {
+  std::atomic<int>& busy;
+  const bool in_job;
+  explicit CountedRest(std::atomic<int>& b) : busy(b), in_job(jobs_here > 0) {
+    if (in_job) busy.fetch_sub(1, std::memory_order_relaxed);
+  }
+  ~CountedRest() {
+    if (in_job) busy.fetch_add(1, std::memory_order_relaxed);
+  }
+};
+
+int hardware_cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
 }  // namespace
 
-ThreadPool::ThreadPool(int workers) {
+ThreadPool::ThreadPool(int workers) : cores_(hardware_cores()) {
   for (int k = 0; k < workers; ++k) threads_.emplace_back([this] { work(); });
 }
 
@@ -30,8 +60,13 @@ ThreadPool::~ThreadPool() {
 }
 
 ThreadPool& ThreadPool::shared() {
-  static ThreadPool pool(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  static ThreadPool pool(hardware_cores());
   return pool;
+}
+
+bool ThreadPool::has_idle_core() const {
+  const int computing = busy_.load(std::memory_order_relaxed) + (jobs_here > 0 ? 0 : 1);
+  return idle_workers() > 0 && computing < cores_;
 }
 
 void ThreadPool::push(std::function<void()> task) {
@@ -64,6 +99,7 @@ bool ThreadPool::run_one() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!take(&job, false)) return false;
   }
+  const CountedBusy busy(busy_);
   job();
   return true;
 }
@@ -74,6 +110,7 @@ bool ThreadPool::run_offer() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!take(&job, true)) return false;
   }
+  const CountedBusy busy(busy_);
   job();
   return true;
 }
@@ -85,6 +122,7 @@ void ThreadPool::wait_running_offers(std::unique_lock<std::mutex>& lock, std::co
     const bool ran = run_offer();
     lock.lock();
     if (ran) continue;
+    const CountedRest rest(busy_);
     const CountedIdle idle(idle_);
     cv.wait_for(lock, kPoll, done);
   }
@@ -101,6 +139,7 @@ void ThreadPool::work() {
       }
       if (!take(&job, false)) return;  // stopping, and nothing left to do
     }
+    const CountedBusy busy(busy_);
     job();
   }
 }
@@ -127,6 +166,7 @@ void TaskGroup::wait() {
     }
     if (pool_.run_one()) continue;
     std::unique_lock<std::mutex> lock(mutex_);
+    const CountedRest rest(pool_.busy_);
     const CountedIdle idle(pool_.idle_);
     done_.wait_for(lock, kPoll, [&] { return pending_ == 0; });
   }

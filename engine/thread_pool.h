@@ -36,6 +36,11 @@ class ThreadPool {
   // asleep in TaskGroup::wait() or wait_running_offers() (a hint: one may be busy the
   // next moment, and then the offer's owner takes it back).
   int idle_workers() const { return idle_.load(std::memory_order_relaxed); }
+  // Whether an offer made now would run on a core that is otherwise unused: a thread
+  // is idle, and fewer threads compute for the pool (the caller counted) than the
+  // machine has cores. An idle thread alone is not enough: a thread waiting for its
+  // group beside two busy workers is idle, but the two cores are not.
+  bool has_idle_core() const;
 
   // Waits on `cv` (with `lock` held, as std::condition_variable::wait) until `done()`,
   // running queued offers meanwhile. Offers never wait, so this never waits behind a
@@ -62,6 +67,8 @@ class ThreadPool {
   std::deque<std::function<void()>> offers_;
   bool stopping_ = false;
   std::atomic<int> idle_{0};
+  std::atomic<int> busy_{0};  // threads running a job, less those waiting inside one
+  const int cores_;
   std::vector<std::thread> threads_;
 };
 
