@@ -155,6 +155,18 @@ TEST(ThreadPool, AThreadWaitingForSomethingElseRunsOffersAndCountsAsIdle) {
   EXPECT_NE(ran_on, std::this_thread::get_id());
 }
 
+// Catches an offer made with no thread to take it, and one refused while a worker
+// waits on a machine with a core to spare.
+TEST(ThreadPool, ACoreIsIdleOnlyWhileAThreadWaitsAndFewerThanTheCoresCompute) {
+  const bool spare_core = std::thread::hardware_concurrency() > 1;  // this thread computes
+  ThreadPool pool(1);
+  while (pool.idle_workers() == 0) std::this_thread::sleep_for(1ms);
+  EXPECT_EQ(pool.has_idle_core(), spare_core);
+  BusyWorker busy(pool);
+  EXPECT_EQ(pool.idle_workers(), 0);
+  EXPECT_FALSE(pool.has_idle_core());
+}
+
 void expect_identical(const IlqgResult& a, const IlqgResult& b) {
   EXPECT_EQ(a.cost, b.cost);
   EXPECT_EQ(a.iterations, b.iterations);
