@@ -93,22 +93,11 @@ bool ThreadPool::take(std::function<void()>* job, bool offers_only) {
   return true;
 }
 
-bool ThreadPool::run_one() {
+bool ThreadPool::run_queued(bool offers_only) {
   std::function<void()> job;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!take(&job, false)) return false;
-  }
-  const CountedBusy busy(busy_);
-  job();
-  return true;
-}
-
-bool ThreadPool::run_offer() {
-  std::function<void()> job;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!take(&job, true)) return false;
+    if (!take(&job, offers_only)) return false;
   }
   const CountedBusy busy(busy_);
   job();
@@ -119,7 +108,7 @@ void ThreadPool::wait_running_offers(std::unique_lock<std::mutex>& lock, std::co
                                      const std::function<bool()>& done) {
   while (!done()) {
     lock.unlock();
-    const bool ran = run_offer();
+    const bool ran = run_queued(true);
     lock.lock();
     if (ran) continue;
     const CountedRest rest(busy_);
@@ -164,7 +153,7 @@ void TaskGroup::wait() {
       std::unique_lock<std::mutex> lock(mutex_);
       if (pending_ == 0) return;
     }
-    if (pool_.run_one()) continue;
+    if (pool_.run_queued(false)) continue;
     std::unique_lock<std::mutex> lock(mutex_);
     const CountedRest rest(pool_.busy_);
     const CountedIdle idle(pool_.idle_);

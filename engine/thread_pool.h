@@ -56,8 +56,9 @@ class ThreadPool {
   friend class OfferedTask;
   void push(std::function<void()> task);
   void push_offer(std::function<void()> offer);
-  bool run_one();    // runs one queued offer or task on the calling thread; false if none
-  bool run_offer();  // runs one queued offer on the calling thread; false if none
+  // Runs one queued offer (or, unless offers_only, task) on the calling thread; false
+  // if none was queued.
+  bool run_queued(bool offers_only);
   bool take(std::function<void()>* job, bool offers_only);  // with mutex_ held
   void work();
 
