@@ -29,26 +29,28 @@ void BM_Solve(benchmark::State& state, Backend b, int which, ActuatorSet set) {
   report_work(state, *calls);
 }
 
-// The marginal cost of one iteration inside the real solve (manual time, thread CPU):
+// The marginal cost of one iteration inside the real solve (manual time):
 //   (T(whole solve from zero) - T(same solve with max_iterations = 0)) / iterations.
 // The subtracted call is the fixed part of every solve (initial rollout, the final
 // linearisation and backward pass that give the returned gains), so what is left is
 // the average over the solve's iterations of linearisation + backward pass + line
 // search, including backward passes rejected for regularisation and failed line
-// searches, exactly as they occur in the paper's problem.
-void BM_Iteration(benchmark::State& state, Backend b, int which, ActuatorSet set) {
+// searches, exactly as they occur in the paper's problem. `now` is the clock;
+// `options` those of both solves (but the iteration cap).
+void iteration_differential(benchmark::State& state, Backend b, int which, ActuatorSet set,
+                            const IlqgOptions& options, double (*now)()) {
   auto dynamics = make_dynamics(b);
   const OptimalControlProblem problem = paper_problem(which, set);
   const std::vector<Control> zero = zero_controls();
-  IlqgOptions fixed_part;
+  IlqgOptions fixed_part = options;
   fixed_part.max_iterations = 0;
   SolveCounters counters;
   for (auto _ : state) {
-    const double t0 = thread_cpu_seconds();
-    const IlqgResult r = solve_ilqg(*dynamics, problem, zero);
-    const double t1 = thread_cpu_seconds();
+    const double t0 = now();
+    const IlqgResult r = solve_ilqg(*dynamics, problem, zero, options);
+    const double t1 = now();
     const IlqgResult r0 = solve_ilqg(*dynamics, problem, zero, fixed_part);
-    const double t2 = thread_cpu_seconds();
+    const double t2 = now();
     benchmark::DoNotOptimize(r0.cost);
     state.SetIterationTime(((t1 - t0) - (t2 - t1)) / std::max(r.iterations, 1));
     counters.add(r);
@@ -56,32 +58,28 @@ void BM_Iteration(benchmark::State& state, Backend b, int which, ActuatorSet set
   counters.report(state);
 }
 
-// The same differential in wall time, serial (pool 0) or with IlqgOptions::pool: one
-// worker beside the solving thread (engine/ilqg.h), the 2 cores of the target machine.
-// Wall time, since half of the work runs on another thread; the plans are the serial
-// ones to the bit (tests/planner/test_parallel_solve.cpp), so the counters agree.
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// In thread CPU time, so that other processes on a shared machine do not inflate it.
+void BM_Iteration(benchmark::State& state, Backend b, int which, ActuatorSet set) {
+  iteration_differential(state, b, which, set, {}, thread_cpu_seconds);
+}
+
+// In wall time, serial or with IlqgOptions::pool: one worker beside the solving thread
+// (engine/ilqg.h), the 2 cores of the target machine; wall time, since half of the
+// work runs on another thread. Pooled shares whatever the plant (pool_min_rollout_ms
+// = 0), so the analytic rows show what sharing would cost there. The plans are the
+// serial ones to the bit (tests/planner/test_parallel_solve.cpp): the counters agree.
 void BM_IterationWall(benchmark::State& state, Backend b, int which, ActuatorSet set, bool pooled) {
   static ThreadPool pool(1);
-  auto dynamics = make_dynamics(b);
-  const OptimalControlProblem problem = paper_problem(which, set);
-  const std::vector<Control> zero = zero_controls();
-  IlqgOptions whole, fixed_part;
-  fixed_part.max_iterations = 0;
-  if (pooled) whole.pool = fixed_part.pool = &pool;
-  SolveCounters counters;
-  using Clock = std::chrono::steady_clock;
-  for (auto _ : state) {
-    const auto t0 = Clock::now();
-    const IlqgResult r = solve_ilqg(*dynamics, problem, zero, whole);
-    const auto t1 = Clock::now();
-    const IlqgResult r0 = solve_ilqg(*dynamics, problem, zero, fixed_part);
-    const auto t2 = Clock::now();
-    benchmark::DoNotOptimize(r0.cost);
-    const std::chrono::duration<double> marginal = (t1 - t0) - (t2 - t1);
-    state.SetIterationTime(marginal.count() / std::max(r.iterations, 1));
-    counters.add(r);
+  IlqgOptions options;
+  if (pooled) {
+    options.pool = &pool;
+    options.pool_min_rollout_ms = 0.0;
   }
-  counters.report(state);
+  iteration_differential(state, b, which, set, options, wall_seconds);
 }
 
 // One iteration from a converged warm start (max_iterations = 1), the same
