@@ -282,7 +282,7 @@ IlqgOptions with_hooks(const EscapeOptions& options, const PlanHooks& hooks,
   IlqgOptions ilqg = options.ilqg;
   // A solve shares its derivatives and trials with an idle core of the plan's pool
   // (the tail of a plan, when fewer solves than workers are left); the plan is the same.
-  if (!ilqg.pool) ilqg.pool = hooks.pool ? hooks.pool : &ThreadPool::shared();
+  if (!ilqg.pool) ilqg.pool = &hooks.pool_to_use();
   if (options.budget_ms > 0.0) {
     ilqg.deadline = std::min(ilqg.deadline, start + std::chrono::duration_cast<Clock::duration>(
                                                         std::chrono::duration<double, std::milli>(options.budget_ms)));
@@ -567,7 +567,7 @@ PlanResult plan_best(const DynamicsModel& dynamics, const OptimalControlProblem&
                      const PlanHooks& hooks) {
   const Clock::time_point start = Clock::now();
   if (!options.enabled) return single_start(dynamics, problem, law, width, options, hooks, start);
-  ThreadPool& pool = hooks.pool ? *hooks.pool : ThreadPool::shared();
+  ThreadPool& pool = hooks.pool_to_use();
   PlanHooks quiet;  // the other sets' outcomes publish nothing; their progress shows
   quiet.on_progress = hooks.on_progress;
   std::vector<ActuatorSet> order{problem.actuators};

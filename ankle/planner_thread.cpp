@@ -7,10 +7,10 @@ namespace has {
 PlanResult PlanRequest::solve(const PlanHooks& hooks, const std::atomic<bool>* cancel) const {
   EscapeOptions options = escape;
   options.ilqg.cancel = cancel;
-  if (!options.ilqg.pool) options.ilqg.pool = hooks.pool ? hooks.pool : &ThreadPool::shared();
   if (options.enabled || warm_start.empty()) {
     return plan_best(*dynamics, problem, slack, slack_width, options, hooks);
   }
+  if (!options.ilqg.pool) options.ilqg.pool = &hooks.pool_to_use();
   std::unique_ptr<DynamicsModel> copy = dynamics->clone_model();
   copy->set_slack(slack, slack_width);
   // The MPC re-plans of a planner thread, one after another: the solver's vectors are

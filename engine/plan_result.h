@@ -42,6 +42,7 @@ struct PlanResult {
 template <int NX, int NU>
 struct PlanHooks {
   ThreadPool* pool = nullptr;  // null: ThreadPool::shared()
+  ThreadPool& pool_to_use() const { return pool ? *pool : ThreadPool::shared(); }
   // Called, one call at a time, from the solving threads each time a finished start
   // is cheaper than the best so far (the first one included; a tie is no improvement);
   // `so_far` lists the starts finished until then.
