@@ -322,7 +322,7 @@ bool IlqgSolver<NX, NU>::line_search(const ExpectedDecrease& expected, double* n
   const int steps = options_.line_search_steps;
   bool accepted = false;
   double alpha = 1.0;
-  for (int step = 0; step < steps && !accepted; ++step, alpha *= 0.5) {
+  for (int step = 0; step < steps; ++step, alpha *= 0.5) {
     Plant<NX, NU>* other = feasible_ && step + 1 < steps ? helper() : nullptr;
     Trial second;
     std::optional<OfferedTask> offered;
@@ -349,6 +349,7 @@ bool IlqgSolver<NX, NU>::line_search(const ExpectedDecrease& expected, double* n
       trial_controls_.swap(pair_controls_);
       take_step(second, alpha, new_cost);
       accepted = true;
+      break;
     }
   }
   result_.timing.line_search_ms += ms_since(start);
