@@ -7,6 +7,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -23,6 +24,25 @@ namespace {
 
 using namespace std::chrono_literals;
 
+// Whether `happened` comes true within 10 s (a broken pool fails here, not by a hang).
+template <class Predicate>
+bool eventually(Predicate happened) {
+  const auto give_up = std::chrono::steady_clock::now() + 10s;
+  while (!happened()) {
+    if (std::chrono::steady_clock::now() > give_up) return false;
+    std::this_thread::sleep_for(1ms);
+  }
+  return true;
+}
+
+// Runs a task through the pool: every offer queued before it has been taken off the
+// queue by then (takers take offers first), so a stale entry has had its chance to run.
+void drain(ThreadPool& pool) {
+  TaskGroup group(pool);
+  group.run([] {});
+  group.wait();
+}
+
 // Blocks the pool's only worker until released, so that an offer stays queued.
 class BusyWorker {
  public:
@@ -31,7 +51,10 @@ class BusyWorker {
       started_ = true;
       while (!released_) std::this_thread::sleep_for(1ms);
     });
-    while (!started_) std::this_thread::sleep_for(1ms);
+    if (!eventually([&] { return started_.load(); })) {
+      released_ = true;  // so that the group's wait does not spin on it
+      throw std::runtime_error("the pool's worker never started a task");
+    }
   }
   ~BusyWorker() {
     released_ = true;
@@ -59,9 +82,7 @@ TEST(OfferedTask, TheOwnerRunsItWhenNoWorkerHasStartedIt) {
     EXPECT_EQ(runs.load(), 1);
     EXPECT_EQ(ran_on, std::this_thread::get_id());
   }  // the worker is free now and pops the stale entry
-  TaskGroup drain(pool);
-  drain.run([] {});
-  drain.wait();
+  drain(pool);
   EXPECT_EQ(runs.load(), 1);
 }
 
@@ -73,9 +94,7 @@ TEST(OfferedTask, ACancelledTaskNeverRuns) {
     OfferedTask task(pool, [&] { ++runs; });
     EXPECT_FALSE(task.cancel());
   }
-  TaskGroup drain(pool);
-  drain.run([] {});
-  drain.wait();
+  drain(pool);
   EXPECT_EQ(runs.load(), 0);
 }
 
@@ -90,7 +109,7 @@ TEST(OfferedTask, AStartedTaskIsWaitedForAndReported) {
     std::this_thread::sleep_for(20ms);
     written = 7;
   });
-  while (!started) std::this_thread::sleep_for(1ms);
+  ASSERT_TRUE(eventually([&] { return started.load(); })) << "the idle worker never took the offer";
   EXPECT_TRUE(task.cancel());
   EXPECT_EQ(written, 7);
 }
@@ -137,20 +156,22 @@ TEST(ThreadPool, AThreadWaitingForSomethingElseRunsOffersAndCountsAsIdle) {
     std::unique_lock<std::mutex> lock(mutex);
     pool.wait_running_offers(lock, cv, [&] { return finished; });
   });
-  while (pool.idle_workers() == 0) std::this_thread::sleep_for(1ms);
+  const bool counted_idle = eventually([&] { return pool.idle_workers() > 0; });
   std::atomic<bool> started{false};
   OfferedTask task(pool, [&] {
     ran_on = std::this_thread::get_id();
     started = true;
   });
-  while (!started) std::this_thread::sleep_for(1ms);
-  task.join();
+  const bool taken = eventually([&] { return started.load(); });
+  task.join();  // runs it here if the waiter never took it
   {
     std::lock_guard<std::mutex> lock(mutex);
     finished = true;
   }
   cv.notify_all();
   waiter.join();
+  EXPECT_TRUE(counted_idle);
+  EXPECT_TRUE(taken);
   EXPECT_EQ(ran_on, waiter_id);
   EXPECT_NE(ran_on, std::this_thread::get_id());
 }
@@ -160,7 +181,7 @@ TEST(ThreadPool, AThreadWaitingForSomethingElseRunsOffersAndCountsAsIdle) {
 TEST(ThreadPool, ACoreIsIdleOnlyWhileAThreadWaitsAndFewerThanTheCoresCompute) {
   const bool spare_core = std::thread::hardware_concurrency() > 1;  // this thread computes
   ThreadPool pool(1);
-  while (pool.idle_workers() == 0) std::this_thread::sleep_for(1ms);
+  ASSERT_TRUE(eventually([&] { return pool.idle_workers() > 0; }));
   EXPECT_EQ(pool.has_idle_core(), spare_core);
   BusyWorker busy(pool);
   EXPECT_EQ(pool.idle_workers(), 0);
@@ -271,7 +292,7 @@ TEST(ParallelSolve, AModePolishInPairsIsTheSerialOne) {
   SchedulePolishOptions paired = serial;
   paired.solve.ilqg.pool = &pool;
   const SchedulePolishResult a = polish_schedule(hard, problem, controls, serial);
-  while (pool.idle_workers() == 0) std::this_thread::sleep_for(1ms);
+  ASSERT_TRUE(eventually([&] { return pool.idle_workers() > 0; }));
   const SchedulePolishResult b = polish_schedule(hard, problem, controls, paired);
   EXPECT_EQ(b.cost, a.cost);
   EXPECT_EQ(b.controls, a.controls);
