@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "engine/thread_pool.h"
 #include "model/ankle_model.h"
 #include "sim/control_law.h"
 
@@ -16,7 +17,11 @@ class Controller {
   Controller(const OptimalControlProblem& problem, const Trajectory& plan, DynamicsModel& planner,
              const ClosedLoopSettings& settings)
       : problem_(problem), plan_(plan), planner_(planner), settings_(settings),
-        box_(problem.effective_bounds()) {}
+        box_(problem.effective_bounds()), replan_options_(settings.mpc_ilqg) {
+    // MuJoCo's derivatives and trials on two cores (IlqgOptions::pool), unless the
+    // caller chose a pool.
+    if (!replan_options_.pool) replan_options_.pool = &ThreadPool::shared();
+  }
 
   Control control(int k, const State& x, ClosedLoopResult* stats) {
     if (settings_.mode != RunMode::kMpc) return plan_control(settings_.mode, plan_, k, x, box_);
@@ -29,7 +34,7 @@ class Controller {
     const int shift = planned_at_ < 0 ? 0 : k - planned_at_;
     const int minimum = static_cast<int>(std::lround(settings_.mpc_min_horizon_s / planner_.dt()));
     const MpcReplan next = mpc_replan(problem_, plan_, k, shift, x, minimum);
-    IlqgResult r = solve_ilqg(planner_, next.problem, next.warm_start, settings_.mpc_ilqg, &workspace_);
+    IlqgResult r = solve_ilqg(planner_, next.problem, next.warm_start, replan_options_, &workspace_);
     plan_ = std::move(r.plan);
     planned_at_ = k;
     ++stats->replans;
@@ -42,6 +47,7 @@ class Controller {
   DynamicsModel& planner_;
   const ClosedLoopSettings& settings_;
   const ControlBounds box_;
+  IlqgOptions replan_options_;
   int planned_at_ = -1;
   IlqgWorkspace workspace_;  // the solver's vectors, kept from one re-plan to the next
 };

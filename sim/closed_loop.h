@@ -13,7 +13,6 @@
 #include "ankle/ilqg.h"
 #include "ankle/problem.h"
 #include "ankle/trajectory.h"
-#include "engine/thread_pool.h"
 #include "model/reference_dynamics.h"
 #include "sim/disturbance.h"
 #include "sim/run_mode.h"
@@ -34,7 +33,6 @@ struct ClosedLoopSettings {
     IlqgOptions o;
     o.max_iterations = 5;
     o.cost_tolerance = 1e-6;
-    o.pool = &ThreadPool::shared();  // MuJoCo's derivatives and trials on two cores
     return o;
   }();
   Disturbance disturbance;
