@@ -27,9 +27,8 @@ class OfferedTask {
   // True when it ran (the owner may need to know which buffers it wrote).
   bool cancel();
 
-  struct Shared;
-
  private:
+  struct Shared;
   bool take();  // true: the owner now holds the body (no worker will run it)
   void wait_for_worker();
 
