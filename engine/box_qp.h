@@ -55,9 +55,10 @@ template <int N>
 BoxHessian<N> restrict_to_free(const BoxHessian<N>& H, const std::type_identity_t<BoxMask<N>>& free);
 
 // Solves restrict_to_free(H, free) X = R in place with the QP's factor (L L'), by
-// forward and back substitution over R's columns (a fixed-size Eigen vector or
-// matrix with N rows). Eigen's LLT::solve takes an out-of-line path per call: as the
-// backward pass's gain solve it was a quarter of an MPC re-plan (docs/benchmarks.md).
+// forward and back substitution a row at a time across all of R's columns (a
+// fixed-size Eigen vector or matrix with N rows), multiplying by the factor's inverse
+// pivots. Eigen's LLT::solve takes an out-of-line path per call: as the backward
+// pass's gain solve it was a quarter of an MPC re-plan (docs/benchmarks.md).
 template <int N, typename Rhs>
 void solve_with_factor(const CholeskyFactor<N>& factor, Rhs* rhs);
 

@@ -69,7 +69,9 @@ bool interior_newton_point(const BoxHessian<N>& H, const BoxVector<N>& g, const 
 // free set once it has found it), else a new one.
 template <int N>
 void refactor_if_stale(const BoxHessian<N>& H, const BoxMask<N>& free, BoxQpResult<N>* result) {
-  if (result->factor.ok && result->factor_free == free) return;
+  bool same = result->factor.ok;
+  for (int k = 0; k < N && same; ++k) same = result->factor_free[k] == free[k];  // inline, not memcmp
+  if (same) return;
   cholesky<N>(restrict_to_free<N>(H, free), &result->factor);
   result->factor_free = free;
 }
@@ -79,19 +81,15 @@ void refactor_if_stale(const BoxHessian<N>& H, const BoxMask<N>& free, BoxQpResu
 template <int N, typename Rhs>
 void solve_with_factor(const CholeskyFactor<N>& factor, Rhs* rhs) {
   const BoxHessian<N>& L = factor.L;  // L in the lower triangle
+  const BoxVector<N>& inverse = factor.inverse_diagonal;
   Rhs& X = *rhs;
-  const int n = static_cast<int>(L.rows());
-  for (int c = 0; c < X.cols(); ++c) {
-    for (int i = 0; i < n; ++i) {  // L y = r
-      double v = X(i, c);
-      for (int j = 0; j < i; ++j) v -= L(i, j) * X(j, c);
-      X(i, c) = v / L(i, i);
-    }
-    for (int i = n - 1; i >= 0; --i) {  // L' x = y
-      double v = X(i, c);
-      for (int j = i + 1; j < n; ++j) v -= L(j, i) * X(j, c);
-      X(i, c) = v / L(i, i);
-    }
+  for (int i = 0; i < N; ++i) {  // L Y = R, row by row over all columns
+    for (int j = 0; j < i; ++j) X.row(i) -= L(i, j) * X.row(j);
+    X.row(i) *= inverse[i];
+  }
+  for (int i = N - 1; i >= 0; --i) {  // L' X = Y
+    for (int j = i + 1; j < N; ++j) X.row(i) -= L(j, i) * X.row(j);
+    X.row(i) *= inverse[i];
   }
 }
 

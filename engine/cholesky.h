@@ -2,8 +2,9 @@
 // Eigen's LLT takes an out-of-line path for each 3x3 (and first sums the matrix's
 // columns for a condition estimate no one reads): it was an eighth of the backward
 // pass (docs/benchmarks.md). This is Eigen 3.4's unblocked algorithm, the same
-// operations in the same order, so the factor, and every plan built on it, is the
-// same to the bit (tests/engine/test_cholesky.cpp checks that against Eigen::LLT).
+// operations in the same order, so the factor is Eigen's to the bit
+// (tests/engine/test_cholesky.cpp checks that against Eigen::LLT). It also keeps the
+// pivots' reciprocals, so that the solves with it multiply instead of divide.
 #pragma once
 
 #include <cmath>
@@ -15,6 +16,7 @@ namespace has::engine {
 template <int N>
 struct CholeskyFactor {
   Eigen::Matrix<double, N, N> L;  // the factor in the lower triangle; above it, H's entries
+  Eigen::Matrix<double, N, 1> inverse_diagonal;  // 1 / L_kk, for solves that multiply
   bool ok = false;                // false: H is not positive definite (L is partial)
 };
 
@@ -34,6 +36,7 @@ void cholesky(const Eigen::Matrix<double, N, N>& H, CholeskyFactor<N>* factor) {
     }
     if (x <= 0.0) return;  // as Eigen: a NaN passes, and the solve then shows it
     L(k, k) = x = std::sqrt(x);
+    factor->inverse_diagonal[k] = 1.0 / x;
     for (int i = k + 1; i < N; ++i) {
       if (k > 0) {
         double dot = L(i, 0) * L(k, 0);

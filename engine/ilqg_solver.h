@@ -189,13 +189,20 @@ bool IlqgSolver<NX, NU>::backward_pass(ExpectedDecrease* expected) {
     const ControlMatrix& B = B_[k];
     const Control& u = result_.plan.controls[k];
     cost_.running_derivatives(k, result_.plan.states[k], u, &l_k);
-    const StateMatrix VxxA = Vxx * A;
-    const ControlMatrix VxxB = Vxx * B;
-    const Control Qu = l_k.lu + B.transpose() * Vx;
-    State Qx = A.transpose() * Vx;
-    StateMatrix Qxx = A.transpose() * VxxA;
-    const ControlHessian Quu = l_k.luu + B.transpose() * VxxB;
-    FeedbackGain Qux = B.transpose() * VxxA;
+    StateMatrix VxxA;
+    VxxA.noalias() = Vxx * A;
+    ControlMatrix VxxB;
+    VxxB.noalias() = Vxx * B;
+    Control Qu = l_k.lu;
+    Qu.noalias() += B.transpose() * Vx;
+    State Qx;
+    Qx.noalias() = A.transpose() * Vx;
+    StateMatrix Qxx;
+    Qxx.noalias() = A.transpose() * VxxA;
+    ControlHessian Quu = l_k.luu;
+    Quu.noalias() += B.transpose() * VxxB;
+    FeedbackGain Qux;
+    Qux.noalias() = B.transpose() * VxxA;
     if (l_k.state_terms) {
       Qx += l_k.lx;
       Qxx += l_k.lxx;
@@ -223,11 +230,19 @@ bool IlqgSolver<NX, NU>::backward_pass(ExpectedDecrease* expected) {
     feedforward_[k] = l;
     gains_[k] = L;
 
+    // Eqs. (16), (17) with the gains as found (clamped rows, regularised): V_x = Q_x +
+    // L'(Q_uu l + Q_u) + Q_ux' l, V_xx = Q_xx + L'(Q_uu L + Q_ux) + Q_ux' L.
+    const Control Quu_l = Quu * l;
     expected->d1 += l.dot(Qu);
-    expected->d2 += 0.5 * l.dot(Quu * l);
-    const ControlMatrix LtQuu = L.transpose() * Quu;
-    Vx = Qx + LtQuu * l + L.transpose() * Qu + Qux.transpose() * l;
-    Vxx = Qxx + LtQuu * L + L.transpose() * Qux + Qux.transpose() * L;
+    expected->d2 += 0.5 * l.dot(Quu_l);
+    FeedbackGain M = Qux;
+    M.noalias() += Quu * L;
+    Vx = Qx;
+    Vx.noalias() += L.transpose() * (Quu_l + Qu);
+    Vx.noalias() += Qux.transpose() * l;
+    Vxx = Qxx;
+    Vxx.noalias() += L.transpose() * M;
+    Vxx.noalias() += Qux.transpose() * L;
     Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
     if (!feasible_) {
       Vx += Vxx * gaps_[k];  // the value at the guessed x_k, seen from the rollout's

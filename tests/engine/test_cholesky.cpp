@@ -51,6 +51,8 @@ void expect_matches_eigen_bit_for_bit(int trials, unsigned seed) {
     for (int i = 0; i < N; ++i)
       for (int j = 0; j <= i; ++j)
         ASSERT_EQ(L(i, j), expected(i, j)) << "entry (" << i << ", " << j << "), trial " << t;
+    // The solves multiply by these: each must be the reciprocal of its pivot.
+    for (int i = 0; i < N; ++i) ASSERT_EQ(ours.inverse_diagonal[i], 1.0 / L(i, i)) << "pivot " << i;
     // And it is a factor: L L' = H to rounding, relative to the diagonal's scale.
     const Square<N> residual = L * L.transpose() - H;
     for (int i = 0; i < N; ++i)
