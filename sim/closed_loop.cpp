@@ -17,10 +17,11 @@ class Controller {
   Controller(const OptimalControlProblem& problem, const Trajectory& plan, DynamicsModel& planner,
              const ClosedLoopSettings& settings)
       : problem_(problem), plan_(plan), planner_(planner), settings_(settings),
-        box_(problem.effective_bounds()), replan_options_(settings.mpc_ilqg) {
+        box_(problem.effective_bounds()), base_options_(settings.mpc_ilqg) {
     // MuJoCo's derivatives and trials on two cores (IlqgOptions::pool), unless the
     // caller chose a pool.
-    if (!replan_options_.pool) replan_options_.pool = &ThreadPool::shared();
+    if (!base_options_.pool) base_options_.pool = &ThreadPool::shared();
+    replan_options_ = base_options_;
   }
 
   Control control(int k, const State& x, ClosedLoopResult* stats) {
@@ -35,6 +36,7 @@ class Controller {
     const int minimum = static_cast<int>(std::lround(settings_.mpc_min_horizon_s / planner_.dt()));
     const MpcReplan next = mpc_replan(problem_, plan_, k, shift, x, minimum);
     IlqgResult r = solve_ilqg(planner_, next.problem, next.warm_start, replan_options_, &workspace_);
+    replan_options_ = mpc_replan_options(base_options_, r.mu, r.termination);
     plan_ = std::move(r.plan);
     planned_at_ = k;
     ++stats->replans;
@@ -47,7 +49,8 @@ class Controller {
   DynamicsModel& planner_;
   const ClosedLoopSettings& settings_;
   const ControlBounds box_;
-  IlqgOptions replan_options_;
+  IlqgOptions base_options_;    // the settings' MPC solver options, with the pool
+  IlqgOptions replan_options_;  // the next re-plan's: base_options_ with the carried mu
   int planned_at_ = -1;
   IlqgWorkspace workspace_;  // the solver's vectors, kept from one re-plan to the next
 };

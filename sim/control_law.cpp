@@ -37,4 +37,10 @@ MpcReplan mpc_replan(const OptimalControlProblem& task, const Trajectory& active
   return r;
 }
 
+IlqgOptions mpc_replan_options(const IlqgOptions& base, double mu, IlqgTermination reason) {
+  IlqgOptions options = base;
+  if (reason != IlqgTermination::kNoDescent) options.mu_initial = std::max(base.mu_initial, mu);
+  return options;
+}
+
 }  // namespace has

@@ -5,11 +5,13 @@
 //   feedback   the ILQG policy u_k + L_k (x - x_k), clamped to the box; past the
 //              horizon the last gain around the final planned state
 //   MPC        the policy of the newest plan at the steps since it was made (its last
-//              step once those run past its horizon); mpc_replan is its re-plan
+//              step once those run past its horizon); mpc_replan is its re-plan,
+//              mpc_replan_options the re-plan's solver settings
 #pragma once
 
 #include <vector>
 
+#include "ankle/ilqg.h"
 #include "ankle/problem.h"
 #include "ankle/trajectory.h"
 #include "sim/run_mode.h"
@@ -35,5 +37,13 @@ struct MpcReplan {
 };
 MpcReplan mpc_replan(const OptimalControlProblem& task, const Trajectory& active, int k, int shift,
                      const State& x, int min_horizon_steps);
+
+// The solver settings of a re-plan after one that stopped with regularisation `mu` for
+// `reason` (IlqgResult::mu, ::termination). A re-plan continues the last one's solve
+// from its shifted plan, so it continues its mu too, never below base.mu_initial: at a
+// kink of the hard slack law a re-plan that started from mu_initial every time spent
+// its iterations raising mu again (docs/benchmarks.md). After kNoDescent (mu went past
+// mu_max) it starts afresh from base.
+IlqgOptions mpc_replan_options(const IlqgOptions& base, double mu, IlqgTermination reason);
 
 }  // namespace has

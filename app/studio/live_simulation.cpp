@@ -91,7 +91,9 @@ void LiveSimulation::post_mpc_request(const State& x) {
   request.slack = main.slack;
   request.slack_width = main.slack_width;
   request.escape.enabled = false;
-  request.escape.ilqg = setup_.mpc_ilqg;
+  // The regularisation of the adopted re-plan carries on (sim/control_law.h).
+  const IlqgResult* last = mpc_plan_ ? &mpc_plan_->result.best : nullptr;
+  request.escape.ilqg = last ? mpc_replan_options(setup_.mpc_ilqg, last->mu, last->termination) : setup_.mpc_ilqg;
   request.warm_start = std::move(next.warm_start);
   pending_ = planner_->submit(std::move(request));
   last_request_step_ = k_;

@@ -100,5 +100,23 @@ TEST(ControlLaw, MpcReplanAtStepJUsesTheReferenceShiftedByJ) {
   EXPECT_EQ(next.problem.cost.reference(5), reach.cost.x_des);
 }
 
+// The re-plan's solver continues the last one's mu (above the base's start), except
+// after kNoDescent, which left mu past mu_max; every other option is the base's.
+TEST(ControlLaw, MpcReplanOptionsCarryTheLastRegularisation) {
+  IlqgOptions base;
+  base.mu_initial = 3e-6;
+  base.max_iterations = 7;
+  base.cost_tolerance = 2e-6;
+  const IlqgOptions carried = mpc_replan_options(base, 4.5e-3, IlqgTermination::kMaxIterations);
+  EXPECT_EQ(carried.mu_initial, 4.5e-3);
+  EXPECT_EQ(carried.max_iterations, 7);
+  EXPECT_EQ(carried.cost_tolerance, 2e-6);
+  EXPECT_EQ(mpc_replan_options(base, 4.5e-3, IlqgTermination::kCostConverged).mu_initial, 4.5e-3);
+  // A solve that lowered mu below the start (or to 0) starts the next from the base's.
+  EXPECT_EQ(mpc_replan_options(base, 1e-7, IlqgTermination::kCostConverged).mu_initial, 3e-6);
+  EXPECT_EQ(mpc_replan_options(base, 0.0, IlqgTermination::kGradientConverged).mu_initial, 3e-6);
+  EXPECT_EQ(mpc_replan_options(base, 2e10, IlqgTermination::kNoDescent).mu_initial, 3e-6);
+}
+
 }  // namespace
 }  // namespace has
