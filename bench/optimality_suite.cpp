@@ -14,7 +14,11 @@
 // one part per core: IPOPT solves take turns inside a process). The third runs the
 // plans only and measures each against the best cost recorded in earlier results
 // (the better of that run's plan and certificate): a quick check of a change to the
-// search, minutes instead of hours, that cannot see an optimum neither run found.
+// search, minutes instead of hours. A plan that beats its record by more than
+// kBeatsRecord has left the recorded optimum, and the certificate is run from it (as
+// in the first form), since a cheaper optimum may lie past it: 2026-12-24's
+// random-2011-165 beat its record by 46 %, and the certificate from it found 5.9 %
+// lower still. Other optima neither run found stay unseen.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -177,7 +181,12 @@ std::map<std::string, double> recorded_best(const std::vector<std::string>& file
   return best;
 }
 
-// The plan alone, its cost re-rolled on the certificate's model, against `best`.
+// A plan this much (relative) below its record found another optimum; less is the
+// recorded one reached again to its last digits (the table judges at 1e-3).
+constexpr double kBeatsRecord = 1e-6;
+
+// The plan alone, its cost re-rolled on the certificate's model, against `best`; when
+// it beats the record by more than kBeatsRecord, against the certificate from it too.
 Row plan_against_record(const has::Scenario& scenario, const mjModel* m, const std::map<std::string, double>& best) {
   const auto found = best.find(scenario.name);
   if (found == best.end()) throw std::runtime_error("no recorded cost for " + scenario.name);
@@ -192,6 +201,15 @@ Row plan_against_record(const has::Scenario& scenario, const mjModel* m, const s
   row.certify_cost = found->second;
   row.plan_start = plan.result.best_start;
   row.certify_start = "recorded";
+  if (row.plan_cost < (1.0 - kBeatsRecord) * found->second) {
+    const auto certify_begin = std::chrono::steady_clock::now();
+    const has::CertifyResult c = has::certify(problem, &u);
+    row.certify_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - certify_begin).count();
+    if (c.best_cost < row.certify_cost) {
+      row.certify_cost = c.best_cost;
+      row.certify_start = "certified from the plan: " + c.best_start;
+    }
+  }
   row.termination = std::string(has::to_string(plan.result.best.termination));
   return row;
 }

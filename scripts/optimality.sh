@@ -8,7 +8,7 @@
 # With REFERENCE (earlier runs' OUT folders or results.csv files, such as
 # docs/bench/optimality/results.csv, the last full run's) the plans only are run, each
 # against the cheapest cost recorded there for its scenario: a search change checked
-# without the certificate's hours.
+# without the certificate's hours (only a plan that beats its record is certified).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 count=${1:-200}
