@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
   plan->add_option("--budget", budget_s,
                    "Wall-clock budget in seconds (default 120): when it ends the search, the best plan "
                    "found so far is written, and summary.json says so")
-      ->check(CLI::Range(0.001, 86400.0));
+      ->check(CLI::Range(1e-6, 86400.0));
 
   std::string certify_scenario, certify_out;
   bool certify_single_start = false;

@@ -119,14 +119,16 @@ TEST(StudioPlan, SingleStartRunsOneSolveFromZero) {
   EXPECT_EQ(read_text(out + "/trajectory.csv"), expected_csv(scenario, true));
 }
 
-// A budget far below one ILQG iteration ends the search at once: the plan written is
-// still a whole, finite plan of the scenario (the best found in time), and the summary
-// and the printed line say that the budget ended it.
+// A budget far below one ILQG iteration (1 us; one iteration of this 50-step problem
+// takes tens of us) ends the search at once: the plan written is still a whole, finite
+// plan of the scenario (the best found in time), and the summary and the printed line
+// say that the budget ended it. (At 1 ms, the former smallest budget, a start could
+// converge in time on a fast moment: 26 iterations of the zero start took 0.8 ms.)
 TEST(StudioPlan, AnExhaustedBudgetWritesTheBestPlanSoFarAndSaysSo) {
   TempFolder tmp;
   const std::string scenario = kDataDir + "/short_plan.json";
   const std::string out = tmp / "plan_out";
-  const Exited run = studio("plan " + quoted(scenario) + " --out " + quoted(out) + " --budget 0.001", tmp);
+  const Exited run = studio("plan " + quoted(scenario) + " --out " + quoted(out) + " --budget 1e-6", tmp);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("the time budget ended the search"), std::string::npos) << run.out;
   const nlohmann::json summary = nlohmann::json::parse(read_text(out + "/summary.json"));
