@@ -234,9 +234,11 @@ class Polisher {
     return rollout(hard_, problem_.x0, controls);
   }
 
-  SchedulePolishResult finish(int flips_kept, bool joined = false) {
+  // `searched`: the last scan found no cheaper neighbour (a local optimum).
+  SchedulePolishResult finish(int flips_kept, bool joined = false, bool searched = false) {
     result_.flips_kept = flips_kept;
     result_.joined = joined;
+    result_.exhausted = !searched && !joined && !stop_ && result_.solves >= options_.max_solves;
     result_.ms = elapsed_ms(begin_);
     return std::move(result_);
   }
@@ -304,7 +306,7 @@ SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const Optimal
   std::set<TautSchedule> visited = {incumbent.schedule};
   const auto cheaper = [&](const Tried& t) { return t.cost < incumbent.cost * (1.0 - 1e-9); };
   int kept = 0;
-  bool moved = true;
+  bool moved = true, searched = false;
   while (moved && polisher.budget_left()) {
     moved = false;
     const std::vector<TautSchedule> order =
@@ -313,7 +315,8 @@ SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const Optimal
     // First improvement in the scan's order. While a core idles the neighbours go in
     // pairs, the second solved there, judged in the same order: the polish is the
     // serial one. A pair's second is waited for before the incumbent changes.
-    for (std::size_t i = 0; i < order.size() && polisher.budget_left(); ++i) {
+    std::size_t i = 0;
+    for (; i < order.size() && polisher.budget_left(); ++i) {
       visited.insert(order[i]);
       Polisher::Computed second;
       std::atomic<bool> abandon{false};  // the pair's second is not wanted after all
@@ -348,8 +351,9 @@ SchedulePolishResult polish_schedule(const AnalyticDynamics& hard, const Optimal
       moved = true;
       break;
     }
+    searched = !moved && i >= order.size();  // every neighbour solved, none cheaper
   }
-  return polisher.finish(kept);
+  return polisher.finish(kept, false, searched);
 }
 
 SchedulePolishResult iterate_schedule(const AnalyticDynamics& hard, const OptimalControlProblem& problem,

@@ -76,6 +76,10 @@ struct SchedulePolishResult {
   int iterations = 0;             // ILQG iterations over every solve
   int flips_kept = 0;             // neighbour moves that lowered the cost
   bool joined = false;            // a PolishStop ended it at a schedule another polish had reached
+  // max_solves ended it with neighbours of the incumbent unsolved: a cheaper schedule
+  // may lie nearby (false at a schedule with no cheaper neighbour, when joined, and
+  // when the deadline or the cancel flag stopped it).
+  bool exhausted = false;
   // Neighbour solves offered to an idle core as a pair's second (solve.ilqg.pool);
   // the count depends on timing, the polish does not.
   int offered_ahead = 0;

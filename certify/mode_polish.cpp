@@ -151,10 +151,14 @@ ModePolishResult polish_mode_schedule(const TranscriptionProblem& problem,
   };
   Incumbent incumbent = solve(hard_mode_schedule(problem, start.states), start);
   std::set<std::vector<std::array<bool, 2>>> visited = {incumbent.modes.taut};
+  bool searched = false;  // the last scan solved every neighbour, none cheaper
   while (result.solves < options.max_solves) {
     bool moved = false;
-    for (const FlipRun& run :
-         flip_candidates(problem, incumbent.modes, incumbent.solution, options.active_tolerance)) {
+    const std::vector<FlipRun> runs =
+        flip_candidates(problem, incumbent.modes, incumbent.solution, options.active_tolerance);
+    std::size_t next = 0;
+    for (; next < runs.size(); ++next) {
+      const FlipRun& run = runs[next];
       if (result.solves >= options.max_solves) break;
       ModeSchedule neighbour = flipped(incumbent.modes, run);
       if (!visited.insert(neighbour.taut).second) continue;  // e.g. undoing the last flip
@@ -166,8 +170,12 @@ ModePolishResult polish_mode_schedule(const TranscriptionProblem& problem,
         break;
       }
     }
-    if (!moved) break;
+    if (!moved) {
+      searched = next >= runs.size();
+      break;
+    }
   }
+  result.exhausted = !searched;
   result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
   return result;
 }

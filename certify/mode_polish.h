@@ -40,6 +40,9 @@ struct ModePolishResult {
   int solves = 0;
   int iterations = 0;             // IPOPT iterations over the solves
   int flips_kept = 0;             // flipped runs that lowered the cost
+  // max_solves ended it with neighbours of the last schedule unsolved: a cheaper
+  // schedule may lie nearby (false at a schedule with no cheaper neighbour).
+  bool exhausted = false;
   KktResiduals kkt;               // of the fixed-mode solve that gave `controls` (NaN: given)
   std::string status;             // that solve's IPOPT status; "given" if none improved
   double ms = 0.0;

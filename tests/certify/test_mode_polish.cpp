@@ -94,6 +94,13 @@ TEST(ModePolish, IsNeverDearerThanTheGivenControls) {
   EXPECT_LT(polished.cost, polished.given_cost);  // this start is far from any optimum
   EXPECT_EQ(polished.cost, rerolled_cost(problem, polished.controls));
   EXPECT_GE(polished.solves, 2);
+  // Two solves cannot scan the neighbours of any schedule this start reaches: the
+  // budget ended the polish, and it says so (the certificate then extends it).
+  ModePolishOptions short_budget;
+  short_budget.max_solves = 2;
+  const ModePolishResult cut = polish_mode_schedule(problem, controls, short_budget);
+  EXPECT_EQ(cut.solves, 2);
+  EXPECT_TRUE(cut.exhausted);
 }
 
 // Best known cost of Case 2 pneumatic-only, default Wu order (issue 8's table, from
@@ -114,6 +121,9 @@ TEST(ModePolish, KeepsTheGivenControlsWhenNothingIsCheaper) {
   const ModePolishResult again = polish_mode_schedule(problem, first.controls);
   EXPECT_LE(again.cost, first.cost);
   EXPECT_GE(again.cost, first.cost * (1.0 - 1e-6));
+  // It solved every neighbour and found none cheaper: not cut short by its budget.
+  EXPECT_FALSE(again.exhausted) << again.solves << " solves";
+  EXPECT_LT(again.solves, ModePolishOptions{}.max_solves);
 }
 
 TEST(ModePolish, RefusesASmoothProblem) {
