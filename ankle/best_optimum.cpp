@@ -42,6 +42,7 @@ struct Solved {
   // polished_stage_widths): under the hard law their schedules can lie in a better
   // basin than the hard solve ends in.
   std::vector<SmoothStage> smooth_stages;
+  bool polish_exhausted = false;  // a mode polish of it ended on its solve budget
 };
 
 bool stopped(const IlqgResult& r) {
@@ -348,6 +349,7 @@ Solved polish_candidate(const DynamicsModel& dynamics, const AnalyticDynamics& r
             : polish_schedule(reference, problem, controls, options, memo, in_round);
     IlqgResult r = solve_ilqg(*hard, problem, polished.controls, ilqg);
     solved.iterations += polished.iterations + r.iterations;
+    solved.polish_exhausted |= polished.exhausted;
     if (round > 0 && !(usable(r) && r.cost < solved.result.cost * (1.0 - 1e-9))) break;
     solved.result = std::move(r);
     if (polished.joined || !usable(solved.result) || stopped(solved.result)) break;
@@ -367,6 +369,29 @@ std::vector<Candidate> distinct_first_schedules(const AnalyticDynamics& referenc
                                     hard_schedule(hard.parameters(), rollout(hard, problem.x0, c.controls));
   });
   return candidates;
+}
+
+// The best plan, when the polish that gave it (or the one it joined) ran out of solves,
+// polished on from its controls with EscapeOptions::extended_polish_solves per round,
+// reported as "extended <its label>" and kept only when cheaper.
+void extend_best_polish(const DynamicsModel& dynamics, const AnalyticDynamics& reference,
+                        const OptimalControlProblem& problem, const EscapeOptions& options,
+                        const PlanHooks& hooks, Clock::time_point start, PolishMemo* memo, PlanResult* result) {
+  if (options.extended_polish_solves <= 0 || result->cancelled || result->budget_exhausted) return;
+  SchedulePolishOptions polish = options.mode_polish;
+  polish.max_solves = options.extended_polish_solves;
+  const std::string label = "extended " + result->best_start;
+  const Candidate best{0, label, result->best.cost, result->best.plan.controls, {}};
+  Solved extended = polish_candidate(dynamics, reference, problem, best, polish, options.polish_rounds,
+                                     with_hooks(options, hooks, start, label), memo, {});
+  IlqgResult& r = extended.result;
+  if (!fold_stop(r, result)) return;
+  result->starts.push_back({label, r.cost, extended.iterations, r.termination, {}, {}});
+  if (!usable(r) || !(r.cost < result->best.cost)) return;
+  result->best = std::move(r);
+  result->best_start = label;
+  result->total_ms = ms_since(start);
+  if (hooks.on_improvement) hooks.on_improvement(*result);
 }
 
 // The last stage under the hard law: the cheapest distinct starts polished at once on
@@ -415,6 +440,7 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
     group.wait();
   }
   // Kept in the candidates' order, whatever order the polishes finished in.
+  bool best_exhausted = false;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     IlqgResult& r = polished[k].result;
     if (!fold_stop(r, result)) continue;
@@ -425,7 +451,12 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
     if (!usable(r) || !(r.cost < result->best.cost)) continue;
     result->best = std::move(r);
     result->best_start = label;
+    // A joined polish's search went on in the polish it joined (and so on).
+    int path = static_cast<int>(k);
+    while (paths.joined(path) >= 0) path = paths.joined(path);
+    best_exhausted = polished[k].polish_exhausted || polished[static_cast<std::size_t>(path)].polish_exhausted;
   }
+  if (best_exhausted) extend_best_polish(dynamics, reference, problem, options, hooks, start, shared, result);
 }
 
 // The labels of the starts from another set's phase-one best and from its whole plan.

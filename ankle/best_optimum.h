@@ -83,6 +83,11 @@ struct EscapeOptions {
   // Polishes per candidate: after the first, the finishing solve's plan is polished
   // again while that lowers the cost.
   int polish_rounds = 3;
+  // When the polish that gave the best plan ended on its solve budget
+  // (SchedulePolishResult::exhausted), the best plan is polished on with this budget
+  // per round (0: not). random-2011-165's best plan needed 80 more solves to reach a
+  // schedule with no cheaper neighbour, and cost 15 % less there (docs/optimality.md).
+  int extended_polish_solves = 200;
   // The candidates' polishes share one memo of their fixed-schedule solves
   // (ankle/polish_memo.h): a solve met again is looked up, not redone. The plan is the
   // same to the bit either way; false only to measure what it saves.
@@ -105,11 +110,12 @@ struct EscapeOptions {
 
 // The most mode polishes a hard-law plan runs: the cheapest plans, and the cheapest
 // smooth stages at each width of polished_stage_widths and at the last stage (each
-// twice with polish_stages_from_own_modes).
+// twice with polish_stages_from_own_modes), and the extension of the best.
 inline int max_polishes(const EscapeOptions& o) {
   const int per_stage = o.polish_stages_from_own_modes ? 2 : 1;
   return o.polished_starts +
-         per_stage * o.polished_smooth_stages * (static_cast<int>(o.polished_stage_widths.size()) + 1);
+         per_stage * o.polished_smooth_stages * (static_cast<int>(o.polished_stage_widths.size()) + 1) +
+         (o.extended_polish_solves > 0 ? 1 : 0);
 }
 
 using engine::StartReport;

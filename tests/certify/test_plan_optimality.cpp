@@ -149,8 +149,9 @@ TEST(StateGuess, CarriedThroughTheContinuationReachesTheCertificatesBasinOnRando
 // known); the handover moved as a whole, both switches one knot earlier, reaches the
 // best known, 0.16156934 (the certificate's polish of an earlier plan,
 // docs/bench/optimality/results.csv). Only the zero start and one polish, planned with
-// and without the handover shifts (about 35 s of CPU for both). Catches a polish
-// without them: the plan without is checked to miss by more than 1 %.
+// and without the handover shifts (about 35 s of CPU for both), neither extended
+// (EscapeOptions::extended_polish_solves: the polish's own moves are under test).
+// Catches a polish without them: the plan without is checked to miss by more than 1 %.
 TEST(HandoverShift, TakesThePolishToTheBestKnownOnRandom075) {
   constexpr double kBestKnown = 0.16156933644811936;
   const Scenario s = random_scenario(2011, 75);
@@ -158,6 +159,7 @@ TEST(HandoverShift, TakesThePolishToTheBestKnownOnRandom075) {
   const ModelPtr m = load_scenario_model(s);
   EscapeOptions options = zero_start_and_one_polish();
   options.carried_line_start = false;
+  options.extended_polish_solves = 0;
   const PlanOutcome with = run_plan(s, m.get(), options);
   options.mode_polish.handover_shifts = false;
   const PlanOutcome without = run_plan(s, m.get(), options);

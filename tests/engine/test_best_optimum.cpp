@@ -89,7 +89,10 @@ TEST_P(PlanBest, BestIsTheCheapestStartAndAPlanUnderTheRequestedLaw) {
     EXPECT_GE(polishes, 1u);
     EXPECT_LE(polishes, static_cast<std::size_t>(max_polishes(EscapeOptions{})));
     for (std::size_t k = listed; k < best.starts.size(); ++k) {
-      EXPECT_EQ(best.starts[k].label.rfind("mode polish of ", 0), 0u) << best.starts[k].label;
+      const std::string& label = best.starts[k].label;
+      // The extension of the best polish, when its budget ended it, comes last.
+      const bool extended = k + 1 == best.starts.size() && label.rfind("extended mode polish of ", 0) == 0;
+      EXPECT_TRUE(extended || label.rfind("mode polish of ", 0) == 0) << label;
     }
   } else {
     ASSERT_EQ(polishes, 1u);

@@ -365,6 +365,48 @@ TEST(SchedulePolish, ReachesTheCertificatesBestOnCase2Pneumatic) {
   EXPECT_LE(r.cost, 0.0259777 * 1.001);
 }
 
+// A polish says whether its budget ended it. From constant valve commands two solves
+// cannot scan a schedule's neighbours: exhausted. The same polish with room ends at a
+// schedule with no cheaper neighbour, under its budget, not exhausted, and no dearer.
+// Which bug it catches: a flag that is always false (plan_best would never extend a
+// cut polish) or always true (it would extend every one).
+TEST(SchedulePolish, SaysWhenItsBudgetEndedIt) {
+  const ConstantValves c;
+  const auto& [hard, problem, controls] = c;
+  SchedulePolishOptions options;
+  options.max_solves = 2;
+  const SchedulePolishResult cut = polish_schedule(hard, problem, controls, options);
+  EXPECT_EQ(cut.solves, 2);
+  EXPECT_TRUE(cut.exhausted);
+  options.max_solves = 200;
+  const SchedulePolishResult full = polish_schedule(hard, problem, controls, options);
+  EXPECT_FALSE(full.exhausted) << full.solves << " solves";
+  EXPECT_LT(full.solves, options.max_solves);
+  EXPECT_LE(full.cost, cut.cost);
+}
+
+// plan_best extends the polish that gave its best plan when that polish's budget ended
+// it: with 2 solves per polish on Case 2 pneumatic (whose polish moves many times,
+// ReachesTheCertificatesBestOnCase2Pneumatic), the plan lists "extended <best
+// polish>" last and is no dearer than without it; with no extension budget, none.
+TEST(SchedulePolish, PlanBestExtendsABestPolishItsBudgetCut) {
+  const OptimalControlProblem problem = test::paper_problem(kCase2, ActuatorSet::kPneumaticOnly);
+  const AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  EscapeOptions options;
+  options.mode_polish.max_solves = 2;
+  options.extended_polish_solves = 0;
+  const PlanResult cut = plan_best(dynamics, problem, SlackLaw::kHard, 0.01, options);
+  for (const StartReport& s : cut.starts) EXPECT_NE(s.label.rfind("extended ", 0), 0u) << s.label;
+  ASSERT_EQ(cut.best_start.rfind("mode polish of ", 0), 0u) << cut.best_start;
+  options.extended_polish_solves = 24;
+  const PlanResult extended = plan_best(dynamics, problem, SlackLaw::kHard, 0.01, options);
+  ASSERT_FALSE(extended.starts.empty());
+  EXPECT_EQ(extended.starts.back().label, "extended " + cut.best_start);
+  EXPECT_LE(extended.best.cost, cut.best.cost);
+  std::printf("case 2 pneumatic, 2 solves per polish: %.9g; extended by 24: %.9g (%s)\n", cut.best.cost,
+              extended.best.cost, extended.best_start.c_str());
+}
+
 // plan_best's last stage under the hard law: the cheapest distinct starts polished,
 // each listed after the starts by the name it reports; the polished plan is the
 // result, its trajectory the hard law's rollout of its controls (so the schedule's
@@ -376,7 +418,8 @@ TEST(SchedulePolish, IsPlanBestsLastStageUnderTheHardLaw) {
   EscapeOptions options;
   options.join_polish_paths = false;
   const PlanResult r = plan_best(dynamics, problem, SlackLaw::kHard, 0.01, options);
-  EXPECT_EQ(r.best_start.rfind("mode polish of ", 0), 0u) << r.best_start;
+  EXPECT_TRUE(r.best_start.rfind("mode polish of ", 0) == 0 || r.best_start.rfind("extended mode polish of ", 0) == 0)
+      << r.best_start;
   const auto polished = std::find_if(r.starts.begin(), r.starts.end(), [](const StartReport& s) {
     return s.label.rfind("mode polish of ", 0) == 0;
   });
@@ -385,6 +428,12 @@ TEST(SchedulePolish, IsPlanBestsLastStageUnderTheHardLaw) {
   EXPECT_LE(count, max_polishes(options));
   std::set<std::string> sources;
   for (auto it = polished; it != r.starts.end(); ++it) {
+    if (it->label.rfind("extended mode polish of ", 0) == 0) {  // the best polish, extended
+      EXPECT_EQ(std::next(it), r.starts.end()) << "the extension comes last";
+      const std::string of = it->label.substr(std::string("extended ").size());
+      EXPECT_TRUE(std::any_of(polished, it, [&](const StartReport& s) { return s.label == of; })) << it->label;
+      continue;
+    }
     EXPECT_EQ(it->label.rfind("mode polish of ", 0), 0u) << "the polishes come last: " << it->label;
     // "<start>" (its plan under the hard law), "<start> (smooth W)" (its stage at width W)
     // or "<start> (smooth W; own modes)" (that stage from its own states' schedule)
@@ -410,7 +459,7 @@ TEST(SchedulePolish, IsPlanBestsLastStageUnderTheHardLaw) {
   const std::string own = "; own modes)";
   int own_modes = 0;
   for (auto it = polished; it != r.starts.end(); ++it) {
-    if (!it->label.ends_with(own)) continue;
+    if (!it->label.ends_with(own) || it->label.rfind("extended ", 0) == 0) continue;
     ++own_modes;
     ASSERT_NE(it, polished);
     EXPECT_EQ(std::prev(it)->label, it->label.substr(0, it->label.size() - own.size()) + ")");
