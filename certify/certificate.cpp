@@ -178,10 +178,13 @@ void polish_cheapest_runs(const TranscriptionProblem& problem, const CertifyOpti
     chosen.push_back({(*runs)[i].report.label, &(*runs)[i].kept.point.controls});
   }
   std::vector<StartRun> polished_runs;
-  for (const auto& [label, controls] : chosen) {
-    const ModePolishResult polished = polish_mode_schedule(problem, *controls, options.polish);
+  // The cheapest polish so far, and whether its budget ended it.
+  const StartRun* cheapest = nullptr;
+  bool cheapest_exhausted = false;
+  const auto polish = [&](const std::string& label, const std::vector<Control>& controls, const ModePolishOptions& o) {
+    const ModePolishResult polished = polish_mode_schedule(problem, controls, o);
     StartRun run;
-    run.report = {"modes of " + label, polished.cost, polished.cost, "hard, modes fixed",
+    run.report = {label, polished.cost, polished.cost, "hard, modes fixed",
                   polished.status, polished.iterations, polished.ms};
     run.kept.point = {roll_out(problem, problem.plant, polished.controls), polished.controls};
     run.kept.objective = polished.cost;
@@ -190,9 +193,21 @@ void polish_cheapest_runs(const TranscriptionProblem& problem, const CertifyOpti
     // One that found nothing cheaper ("given") is neither listed nor a candidate: its
     // controls are its source's (or the plan's, which the gap reports), and no solve
     // of its own gives them KKT residuals.
-    if (polished.status == "given") continue;
+    if (polished.status == "given") return;
     result->starts.push_back(run.report);
     polished_runs.push_back(std::move(run));
+    if (!cheapest || polished.cost < cheapest->report.cost) {
+      cheapest = &polished_runs.back();
+      cheapest_exhausted = polished.exhausted;
+    }
+  };
+  polished_runs.reserve(chosen.size() + 1);  // `cheapest` points into it
+  for (const auto& [label, controls] : chosen) polish("modes of " + label, *controls, options.polish);
+  if (cheapest && cheapest_exhausted && options.extended_polish_solves > 0) {
+    ModePolishOptions extended = options.polish;
+    extended.max_solves = options.extended_polish_solves;
+    const StartRun from = *cheapest;
+    polish("extended " + from.report.label, from.kept.point.controls, extended);
   }
   for (StartRun& run : polished_runs) runs->push_back(std::move(run));
 }

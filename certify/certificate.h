@@ -43,6 +43,12 @@ struct CertifyOptions {
   bool mode_polish = true;
   int polished_starts = 2;
   ModePolishOptions polish;
+  // When the cheapest of those polishes ended on its solve budget
+  // (ModePolishResult::exhausted), it is polished on from its controls with this
+  // budget, as the start "extended modes of LABEL" (0: not). From the plan of
+  // random-2011-165, 24 solves reached 0.0432483 and 73 reached 0.0389118, a schedule
+  // with no cheaper neighbour (docs/optimality.md).
+  int extended_polish_solves = 200;
 };
 
 struct CertifyStart {
