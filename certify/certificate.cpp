@@ -178,11 +178,20 @@ void polish_cheapest_runs(const TranscriptionProblem& problem, const CertifyOpti
     chosen.push_back({(*runs)[i].report.label, &(*runs)[i].kept.point.controls});
   }
   std::vector<StartRun> polished_runs;
-  // The cheapest polish so far, and whether its budget ended it.
-  const StartRun* cheapest = nullptr;
-  bool cheapest_exhausted = false;
+  // The cheapest polish so far, listed or not, and whether its budget ended it.
+  struct Cheapest {
+    std::string label;
+    double cost = std::numeric_limits<double>::infinity();
+    std::vector<Control> controls;
+    bool exhausted = false;
+  } cheapest;
   const auto polish = [&](const std::string& label, const std::vector<Control>& controls, const ModePolishOptions& o) {
     const ModePolishResult polished = polish_mode_schedule(problem, controls, o);
+    if (polished.cost < cheapest.cost) cheapest = {label, polished.cost, polished.controls, polished.exhausted};
+    // One that found nothing cheaper ("given") is neither listed nor a candidate: its
+    // controls are its source's (or the plan's, which the gap reports), and no solve
+    // of its own gives them KKT residuals.
+    if (polished.status == "given") return;
     StartRun run;
     run.report = {label, polished.cost, polished.cost, "hard, modes fixed",
                   polished.status, polished.iterations, polished.ms};
@@ -190,24 +199,15 @@ void polish_cheapest_runs(const TranscriptionProblem& problem, const CertifyOpti
     run.kept.objective = polished.cost;
     run.kept.status = polished.status;
     run.kept.kkt = polished.kkt;
-    // One that found nothing cheaper ("given") is neither listed nor a candidate: its
-    // controls are its source's (or the plan's, which the gap reports), and no solve
-    // of its own gives them KKT residuals.
-    if (polished.status == "given") return;
     result->starts.push_back(run.report);
     polished_runs.push_back(std::move(run));
-    if (!cheapest || polished.cost < cheapest->report.cost) {
-      cheapest = &polished_runs.back();
-      cheapest_exhausted = polished.exhausted;
-    }
   };
-  polished_runs.reserve(chosen.size() + 1);  // `cheapest` points into it
   for (const auto& [label, controls] : chosen) polish("modes of " + label, *controls, options.polish);
-  if (cheapest && cheapest_exhausted && options.extended_polish_solves > 0) {
+  if (cheapest.exhausted && options.extended_polish_solves > 0) {
     ModePolishOptions extended = options.polish;
     extended.max_solves = options.extended_polish_solves;
-    const StartRun from = *cheapest;
-    polish("extended " + from.report.label, from.kept.point.controls, extended);
+    const Cheapest from = cheapest;
+    polish("extended " + from.label, from.controls, extended);
   }
   for (StartRun& run : polished_runs) runs->push_back(std::move(run));
 }

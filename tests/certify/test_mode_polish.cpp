@@ -114,6 +114,26 @@ TEST(ModePolish, TheCertificateReachesTheBestKnownCase2PneumaticCost) {
   EXPECT_LE(result.kkt.dual_infeasibility, 1e-6);
 }
 
+// With two solves per polish every "modes of" polish of Case 2 pneumatic is cut short
+// by its budget, so the cheapest of them (its cost is the certificate's best without
+// the extension: the polishes start from the cheapest starts and are never dearer)
+// must be polished on as "extended modes of" it, to below that best. Catches an
+// extension that never runs, or that is dropped when it is cheaper.
+TEST(ModePolish, TheCertificateExtendsTheCheapestPolishItsBudgetCut) {
+  CertifyOptions cut;
+  cut.polish.max_solves = 2;
+  cut.extended_polish_solves = 0;
+  const CertifyResult without = certify(case2_pneumatic(), nullptr, cut);
+  cut.extended_polish_solves = 24;
+  const CertifyResult with = certify(case2_pneumatic(), nullptr, cut);
+  ASSERT_FALSE(with.starts.empty());
+  const CertifyStart& extended = with.starts.back();
+  EXPECT_EQ(extended.label.rfind("extended modes of ", 0), 0u) << extended.label;
+  EXPECT_LT(extended.cost, without.best_cost);
+  EXPECT_EQ(with.best_cost, extended.cost);
+  EXPECT_EQ(with.best_start, extended.label);
+}
+
 TEST(ModePolish, KeepsTheGivenControlsWhenNothingIsCheaper) {
   // The polish of its own result: nothing cheaper exists nearby, the cost is unchanged.
   const TranscriptionProblem problem = case2_pneumatic();
