@@ -372,16 +372,17 @@ TEST(SchedulePolish, ReachesTheCertificatesBestOnCase2Pneumatic) {
 // cut polish) or always true (it would extend every one).
 TEST(SchedulePolish, SaysWhenItsBudgetEndedIt) {
   const ConstantValves c;
-  const auto& [hard, problem, controls] = c;
-  SchedulePolishOptions options;
-  options.max_solves = 2;
-  const SchedulePolishResult cut = polish_schedule(hard, problem, controls, options);
+  const auto polish_with = [&c](int max_solves) {
+    SchedulePolishOptions options;
+    options.max_solves = max_solves;
+    return polish_schedule(c.hard, c.problem, c.controls, options);
+  };
+  const SchedulePolishResult cut = polish_with(2);
   EXPECT_EQ(cut.solves, 2);
   EXPECT_TRUE(cut.exhausted);
-  options.max_solves = 200;
-  const SchedulePolishResult full = polish_schedule(hard, problem, controls, options);
+  const SchedulePolishResult full = polish_with(200);
   EXPECT_FALSE(full.exhausted) << full.solves << " solves";
-  EXPECT_LT(full.solves, options.max_solves);
+  EXPECT_LT(full.solves, 200);
   EXPECT_LE(full.cost, cut.cost);
 }
 
