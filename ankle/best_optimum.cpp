@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -371,7 +372,7 @@ std::vector<Candidate> distinct_first_schedules(const AnalyticDynamics& referenc
   return candidates;
 }
 
-// The best plan, when the polish that gave it (or the one it joined) ran out of solves,
+// The best plan, when the cheapest polish (or the one it joined) ran out of solves,
 // polished on from its controls with EscapeOptions::extended_polish_solves per round,
 // reported as "extended <its label>" and kept only when cheaper.
 void extend_best_polish(const DynamicsModel& dynamics, const AnalyticDynamics& reference,
@@ -440,7 +441,8 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
     group.wait();
   }
   // Kept in the candidates' order, whatever order the polishes finished in.
-  bool best_exhausted = false;
+  double cheapest = std::numeric_limits<double>::infinity();  // of the polishes
+  bool cheapest_exhausted = false;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     IlqgResult& r = polished[k].result;
     if (!fold_stop(r, result)) continue;
@@ -448,15 +450,23 @@ void polish_cheapest(const DynamicsModel& dynamics, const OptimalControlProblem&
     const int joined = paths.joined(static_cast<int>(k));
     result->starts.push_back({label, r.cost, polished[k].iterations, r.termination, {},
                               joined >= 0 ? label_of(static_cast<std::size_t>(joined)) : ""});
-    if (!usable(r) || !(r.cost < result->best.cost)) continue;
+    if (!usable(r)) continue;
+    if (r.cost < cheapest) {
+      // A joined polish's search went on in the polish it joined (and so on).
+      int path = static_cast<int>(k);
+      while (paths.joined(path) >= 0) path = paths.joined(path);
+      cheapest = r.cost;
+      cheapest_exhausted = polished[k].polish_exhausted || polished[static_cast<std::size_t>(path)].polish_exhausted;
+    }
+    if (!(r.cost < result->best.cost)) continue;
     result->best = std::move(r);
     result->best_start = label;
-    // A joined polish's search went on in the polish it joined (and so on).
-    int path = static_cast<int>(k);
-    while (paths.joined(path) >= 0) path = paths.joined(path);
-    best_exhausted = polished[k].polish_exhausted || polished[static_cast<std::size_t>(path)].polish_exhausted;
   }
-  if (best_exhausted) extend_best_polish(dynamics, reference, problem, options, hooks, start, shared, result);
+  // The cheapest polish is the best plan, or (when it found nothing cheaper than its
+  // start) ends at its cost: either way its budget may have cut the best plan short.
+  if (cheapest_exhausted && cheapest <= result->best.cost * (1.0 + 1e-9)) {
+    extend_best_polish(dynamics, reference, problem, options, hooks, start, shared, result);
+  }
 }
 
 // The labels of the starts from another set's phase-one best and from its whole plan.

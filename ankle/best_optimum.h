@@ -83,7 +83,8 @@ struct EscapeOptions {
   // Polishes per candidate: after the first, the finishing solve's plan is polished
   // again while that lowers the cost.
   int polish_rounds = 3;
-  // When the polish that gave the best plan ended on its solve budget
+  // When the cheapest polish, the one that gave the best plan or one that found
+  // nothing cheaper than it, ended on its solve budget
   // (SchedulePolishResult::exhausted), the best plan is polished on with this budget
   // per round (0: not). random-2011-165's best plan needed 80 more solves to reach a
   // schedule with no cheaper neighbour, and cost 15 % less there (docs/optimality.md).
