@@ -372,6 +372,19 @@ std::vector<Candidate> distinct_first_schedules(const AnalyticDynamics& referenc
   return candidates;
 }
 
+// A stage that went on from the best plan: listed as `label` (unless a stop ended the
+// plan) and made the best, published as an improvement, when cheaper.
+void keep_if_cheaper(IlqgResult r, int iterations, const std::string& label, const PlanHooks& hooks,
+                     Clock::time_point start, PlanResult* result) {
+  result->total_ms = ms_since(start);
+  if (!fold_stop(r, result)) return;
+  result->starts.push_back({label, r.cost, iterations, r.termination, {}, {}});
+  if (!usable(r) || !(r.cost < result->best.cost)) return;
+  result->best = std::move(r);
+  result->best_start = label;
+  if (hooks.on_improvement) hooks.on_improvement(*result);
+}
+
 // The best plan, when the cheapest polish (or the one it joined) ran out of solves,
 // polished on from its controls with EscapeOptions::extended_polish_solves per round,
 // reported as "extended <its label>" and kept only when cheaper.
@@ -385,14 +398,7 @@ void extend_best_polish(const DynamicsModel& dynamics, const AnalyticDynamics& r
   const Candidate best{0, label, result->best.cost, result->best.plan.controls, {}};
   Solved extended = polish_candidate(dynamics, reference, problem, best, polish, options.polish_rounds,
                                      with_hooks(options, hooks, start, label), memo, {});
-  IlqgResult& r = extended.result;
-  if (!fold_stop(r, result)) return;
-  result->starts.push_back({label, r.cost, extended.iterations, r.termination, {}, {}});
-  if (!usable(r) || !(r.cost < result->best.cost)) return;
-  result->best = std::move(r);
-  result->best_start = label;
-  result->total_ms = ms_since(start);
-  if (hooks.on_improvement) hooks.on_improvement(*result);
+  keep_if_cheaper(std::move(extended.result), extended.iterations, label, hooks, start, result);
 }
 
 // The last stage under the hard law: the cheapest distinct starts polished at once on
@@ -551,13 +557,8 @@ void finish_smooth(const DynamicsModel& dynamics, const OptimalControlProblem& p
   ilqg.max_iterations = options.smooth_finish_iterations;
   ilqg.cost_test_needs_full_step_model = true;
   IlqgResult r = solve_ilqg(*copy, problem, result->best.plan.controls, ilqg);
-  result->total_ms = ms_since(start);
-  if (!fold_stop(r, result)) return;
-  result->starts.push_back({label, r.cost, r.iterations, r.termination, {}, {}});
-  if (!usable(r) || !(r.cost < result->best.cost)) return;
-  result->best = std::move(r);
-  result->best_start = label;
-  if (hooks.on_improvement) hooks.on_improvement(*result);
+  const int iterations = r.iterations;
+  keep_if_cheaper(std::move(r), iterations, label, hooks, start, result);
 }
 
 // The set's result, its starts in their listed order whatever order they finished
