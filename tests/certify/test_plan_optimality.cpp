@@ -131,6 +131,10 @@ EscapeOptions zero_start_and_one_polish() {
 // about a minute (58 to 66 s at load 3 to 7, 20 s of CPU). Catches a continuation that drops the state guess after its
 // first stage (with the guess dropped the plan ended at 0.010472, 6.2 times the
 // certificate), and a stage cap too short for the first stage to leave the line's gaps.
+// It is also sensitive to rounding: a box QP that tried the warm start's free set first
+// (the same minimisers to 1e-8, other last bits; tried on 2026-12-25, not landed) left
+// the stages to width 0.001 within 2 % but sent the 0.0005 stage to 3.83 and the
+// hard-law solve to 57, so this failed with the guess still carried.
 TEST(StateGuess, CarriedThroughTheContinuationReachesTheCertificatesBasinOnRandom095) {
   constexpr double kCertified = 0.0016960258546443098;
   const Scenario s = random_scenario(2011, 95);
