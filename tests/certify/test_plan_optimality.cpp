@@ -104,6 +104,32 @@ INSTANTIATE_TEST_SUITE_P(RandomSuite, SmoothFinish, ::testing::Values(22, 118),
                            return "random_2011_" + std::to_string(info.param);
                          });
 
+// The certificate's start from the plan ("ilqg": IPOPT warm-started at the plan's
+// controls and their rollout) must be a local check: from a feasible point it should
+// end no dearer than that point, beyond the 0.1 % target. On three smooth-law rows of
+// the suite it converges ("success") to a dearer point (docs/optimality.md,
+// 2026-12-25): -132 by 0.17 %, -136 at 156 times the plan, -143 by 39 %. Known misses
+// until the warm start suits costs of this size; each row takes seconds.
+class CertificateFromThePlan : public ::testing::TestWithParam<int> {};
+
+TEST_P(CertificateFromThePlan, EndsNoDearerThanThePlan) {
+  const Scenario s = random_scenario(2011, GetParam());
+  ASSERT_EQ(s.slack, SlackLaw::kSmooth) << "the suite's generator changed";
+  const ModelPtr m = load_scenario_model(s);
+  const CertifyOutcome o = run_certify(s, m.get(), {}, CertifyOptions{});
+  const CertifyStart* from_plan = nullptr;
+  for (const CertifyStart& start : o.certificate.starts) if (start.label == "ilqg") from_plan = &start;
+  ASSERT_NE(from_plan, nullptr) << "the certificate lists no start from the plan";
+  std::printf("%s: plan %.8g  IPOPT from it %.8g (%s)\n", s.name.c_str(), o.certificate.ilqg_cost,
+              from_plan->cost, from_plan->status.c_str());
+  EXPECT_LE(from_plan->cost, (1.0 + kTarget) * o.certificate.ilqg_cost);
+}
+
+INSTANTIATE_TEST_SUITE_P(DISABLED_KnownMisses, CertificateFromThePlan, ::testing::Values(132, 136, 143),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return "random_2011_" + std::to_string(info.param);
+                         });
+
 bool is_hard_pneumatic(const Scenario& s) {
   return s.actuators == ActuatorSet::kPneumaticOnly && s.slack == SlackLaw::kHard;
 }
