@@ -3,7 +3,6 @@
 #include <time.h>
 
 #include <chrono>
-#include <cmath>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -13,11 +12,6 @@
 #include "certify/transcription_nlp.h"
 
 namespace has {
-namespace {
-
-constexpr double kWarmBarrier = 1e-9;  // of the cost at the guess (the scaled objective)
-
-}  // namespace
 
 double thread_cpu_seconds() {
   timespec now{};
@@ -60,14 +54,7 @@ StageSolution solve_transcription(const TranscriptionProblem& problem,
   if (warm) {
     const bool with_multipliers = !warm->lambda.empty();
     options.SetStringValue("warm_start_init_point", with_multipliers ? "yes" : "no");
-    // A local polish: the barrier must be small against the cost, or the solve leaves
-    // the guess's basin. The adaptive schedule ignores mu_init, and the costs here run
-    // from 1e-7 to 1e3, so the objective is scaled to 1 at the guess and the barrier
-    // falls monotonically from 1e-9 of it.
-    const double cost = transcription_cost(problem, guess.states, guess.controls);
-    if (std::isfinite(cost) && cost > 0.0) options.SetNumericValue("obj_scaling_factor", 1.0 / cost);
-    options.SetStringValue("mu_strategy", "monotone");
-    options.SetNumericValue("mu_init", kWarmBarrier);
+    options.SetNumericValue("mu_init", 1e-6);
     for (const char* push : {"bound_push", "bound_frac", "warm_start_bound_push",
                              "warm_start_bound_frac", "warm_start_slack_bound_push",
                              "warm_start_slack_bound_frac", "warm_start_mult_bound_push"}) {

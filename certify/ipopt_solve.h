@@ -78,10 +78,8 @@ double thread_cpu_seconds();
 
 // Cold (warm == null): IPOPT's own initialisation, which moves the guess into the
 // interior of the box and starts the barrier at mu 0.1, a global-ish first look.
-// Warm: the guess and these multipliers kept as they are (bound pushes 1e-9), the
-// objective scaled to 1 at the guess and the barrier falling monotonically from 1e-9,
-// a local polish that stays in the guess's basin (IPOPT's adaptive barrier, used
-// before, left it where the cost is small: docs/certificate.md). A warm
+// Warm: the guess and these multipliers kept as they are (bound pushes 1e-9) and the
+// barrier started at mu 1e-6, a local polish that stays in the guess's basin. A warm
 // solve with empty multipliers starts them from IPOPT's defaults. With `modes`, the
 // stage plant's slack law is replaced by the schedule (ModeSchedule); its multipliers
 // are then not those of the schedule-free NLP (more constraints).

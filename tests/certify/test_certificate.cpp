@@ -58,7 +58,7 @@ TEST(Certificate, KktResidualsAtTheReportedOptimumAreSmall) {
   // unscaled residuals are below 1e-8. The projected reduced gradient is an
   // independent check (single shooting, exact Jacobians): see kProjectedGradientBound.
   const CertifyResult& r = case1_motor();
-  EXPECT_TRUE(r.kkt_stage.starts_with("hard")) << r.kkt_stage;  // the hard law, or its mode polish
+  EXPECT_EQ(r.kkt_stage, "hard");
   EXPECT_LT(r.kkt.primal_infeasibility, 1e-8);
   EXPECT_LT(r.kkt.dual_infeasibility, 1e-8);
   EXPECT_LT(r.kkt.complementarity, 1e-8);
