@@ -110,8 +110,10 @@ StartRun run_start(const TranscriptionProblem& problem, const std::vector<Stage>
   Multipliers multipliers;  // empty: the first stage of a warm start has none
   for (std::size_t s = 0; s < stages.size(); ++s) {
     const bool warm = s > 0 || start.warm;
-    StageSolution solution = solve_transcription(problem, stages[s].plant, point,
-                                                 *stages[s].settings, warm ? &multipliers : nullptr);
+    SolveSettings settings = *stages[s].settings;
+    settings.hold_guess = s == 0 && start.warm;  // a plan already: a local check of it
+    StageSolution solution = solve_transcription(problem, stages[s].plant, point, settings,
+                                                 warm ? &multipliers : nullptr);
     multipliers = solution.multipliers;
     run.report.iterations += solution.iterations;
     run.report.ms += solution.ms;

@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <chrono>
+#include <cmath>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -12,6 +13,11 @@
 #include "certify/transcription_nlp.h"
 
 namespace has {
+namespace {
+
+constexpr double kHeldBarrier = 1e-9;  // of the cost at the guess (SolveSettings::hold_guess)
+
+}  // namespace
 
 double thread_cpu_seconds() {
   timespec now{};
@@ -55,6 +61,12 @@ StageSolution solve_transcription(const TranscriptionProblem& problem,
     const bool with_multipliers = !warm->lambda.empty();
     options.SetStringValue("warm_start_init_point", with_multipliers ? "yes" : "no");
     options.SetNumericValue("mu_init", 1e-6);
+    const double cost = transcription_cost(problem, guess.states, guess.controls);
+    if (settings.hold_guess && std::isfinite(cost) && cost > 0.0) {
+      options.SetNumericValue("obj_scaling_factor", 1.0 / cost);
+      options.SetStringValue("mu_strategy", "monotone");
+      options.SetNumericValue("mu_init", kHeldBarrier);
+    }
     for (const char* push : {"bound_push", "bound_frac", "warm_start_bound_push",
                              "warm_start_bound_frac", "warm_start_slack_bound_push",
                              "warm_start_slack_bound_frac", "warm_start_mult_bound_push"}) {

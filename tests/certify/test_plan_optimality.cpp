@@ -108,8 +108,10 @@ INSTANTIATE_TEST_SUITE_P(RandomSuite, SmoothFinish, ::testing::Values(22, 118),
 // controls and their rollout) must be a local check: from a feasible point it should
 // end no dearer than that point, beyond the 0.1 % target. On three smooth-law rows of
 // the suite it converges ("success") to a dearer point (docs/optimality.md,
-// 2026-12-25): -132 by 0.17 %, -136 at 156 times the plan, -143 by 39 %. Known misses
-// until the warm start suits costs of this size; each row takes seconds.
+// 2026-12-25): -132 by 0.17 %, -136 at 156 times the plan, -143 by 39 %, while its
+// barrier followed IPOPT's adaptive schedule, large against these costs. Catches a
+// start from the plan that does not hold its basin (SolveSettings::hold_guess); each
+// row takes seconds.
 class CertificateFromThePlan : public ::testing::TestWithParam<int> {};
 
 TEST_P(CertificateFromThePlan, EndsNoDearerThanThePlan) {
@@ -125,7 +127,7 @@ TEST_P(CertificateFromThePlan, EndsNoDearerThanThePlan) {
   EXPECT_LE(from_plan->cost, (1.0 + kTarget) * o.certificate.ilqg_cost);
 }
 
-INSTANTIATE_TEST_SUITE_P(DISABLED_KnownMisses, CertificateFromThePlan, ::testing::Values(132, 136, 143),
+INSTANTIATE_TEST_SUITE_P(RandomSuite, CertificateFromThePlan, ::testing::Values(132, 136, 143),
                          [](const ::testing::TestParamInfo<int>& info) {
                            return "random_2011_" + std::to_string(info.param);
                          });
