@@ -61,8 +61,8 @@ StageSolution solve_transcription(const TranscriptionProblem& problem,
     const bool with_multipliers = !warm->lambda.empty();
     options.SetStringValue("warm_start_init_point", with_multipliers ? "yes" : "no");
     options.SetNumericValue("mu_init", 1e-6);
-    const double cost = transcription_cost(problem, guess.states, guess.controls);
-    if (settings.hold_guess && std::isfinite(cost) && cost > 0.0) {
+    const double cost = settings.hold_guess ? transcription_cost(problem, guess.states, guess.controls) : 0.0;
+    if (std::isfinite(cost) && cost > 0.0) {
       options.SetNumericValue("obj_scaling_factor", 1.0 / cost);
       options.SetStringValue("mu_strategy", "monotone");
       options.SetNumericValue("mu_init", kHeldBarrier);
