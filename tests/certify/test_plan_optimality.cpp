@@ -84,6 +84,10 @@ INSTANTIATE_TEST_SUITE_P(PaperRuns, PlanOptimality, ::testing::ValuesIn(kMet), r
 // (docs/optimality.md). The smooth finish (EscapeOptions::smooth_finish_iterations)
 // must close both. Catches a plan without the finish, and a finish whose cost test
 // still stops on a short step.
+std::string random_row_name(const ::testing::TestParamInfo<int>& info) {
+  return "random_2011_" + std::to_string(info.param);
+}
+
 class SmoothFinish : public ::testing::TestWithParam<int> {};
 
 TEST_P(SmoothFinish, BringsThePlanWithinATenthOfAPercentOfTheCertificate) {
@@ -99,10 +103,7 @@ TEST_P(SmoothFinish, BringsThePlanWithinATenthOfAPercentOfTheCertificate) {
   EXPECT_TRUE(o.plan.result.best_start.starts_with("finish of ")) << o.plan.result.best_start;
 }
 
-INSTANTIATE_TEST_SUITE_P(RandomSuite, SmoothFinish, ::testing::Values(22, 118),
-                         [](const ::testing::TestParamInfo<int>& info) {
-                           return "random_2011_" + std::to_string(info.param);
-                         });
+INSTANTIATE_TEST_SUITE_P(RandomSuite, SmoothFinish, ::testing::Values(22, 118), random_row_name);
 
 // The certificate's start from the plan ("ilqg": IPOPT warm-started at the plan's
 // controls and their rollout) must be a local check: from a feasible point it should
@@ -127,10 +128,7 @@ TEST_P(CertificateFromThePlan, EndsNoDearerThanThePlan) {
   EXPECT_LE(from_plan->cost, (1.0 + kTarget) * o.certificate.ilqg_cost);
 }
 
-INSTANTIATE_TEST_SUITE_P(RandomSuite, CertificateFromThePlan, ::testing::Values(132, 136, 143),
-                         [](const ::testing::TestParamInfo<int>& info) {
-                           return "random_2011_" + std::to_string(info.param);
-                         });
+INSTANTIATE_TEST_SUITE_P(RandomSuite, CertificateFromThePlan, ::testing::Values(132, 136, 143), random_row_name);
 
 bool is_hard_pneumatic(const Scenario& s) {
   return s.actuators == ActuatorSet::kPneumaticOnly && s.slack == SlackLaw::kHard;
