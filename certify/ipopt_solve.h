@@ -34,9 +34,8 @@ struct SolveSettings {
   // A warm solve from a feasible guess that is a plan already (the certificate's start
   // from the ILQG plan, the single sets' optima): the objective is scaled to 1 at the
   // guess and the barrier falls monotonically from 1e-9 of it, so that the solve stays
-  // in the guess's basin. The adaptive barrier of other warm solves, which does not
-  // start from their mu_init, left the plan where the cost is small against it
-  // (docs/certificate.md).
+  // in the guess's basin. The adaptive barrier of other warm solves left the plan
+  // where the cost is small against it (docs/certificate.md).
   bool hold_guess = false;
 
   static constexpr double kNoCpuCap = std::numeric_limits<double>::infinity();
