@@ -8,6 +8,7 @@ add_library(has_certify STATIC
   certificate_starts.cpp
   ipopt_solve.cpp
   mode_polish.cpp
+  polish_sources.cpp
   reduced_gradient.cpp
   transcription_nlp.cpp
   transcription_problem.cpp)

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "certify/polish_sources.h"
 #include "certify/reduced_gradient.h"
 
 namespace has {
@@ -159,24 +160,20 @@ void add_cross_starts(const TranscriptionProblem& problem, const CertifyOptions&
   }
 }
 
-// The mode-schedule polish of the cheapest distinct starts and of the ILQG plan itself
-// (not of IPOPT's output from it, which can be worse), appended to `runs` as starts of
-// their own.
+// The mode-schedule polish of the ILQG plan itself (not of IPOPT's output from it,
+// which can be worse) and of the cheapest distinct other starts (polish_sources.h),
+// appended to `runs` as starts of their own.
 void polish_cheapest_runs(const TranscriptionProblem& problem, const CertifyOptions& options,
                           const std::vector<Control>* ilqg_controls,
                           std::vector<StartRun>* runs, CertifyResult* result) {
-  std::vector<std::size_t> order;
-  for (std::size_t i = 0; i < runs->size(); ++i) {
-    const CertifyStart& r = (*runs)[i].report;
-    if (!r.kept_stage.empty() && r.status.rfind("same as", 0) != 0) order.push_back(i);
-  }
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return (*runs)[a].report.cost < (*runs)[b].report.cost;
-  });
+  std::vector<CertifyStart> reports;
+  for (const StartRun& run : *runs) reports.push_back(run.report);
+  // The run from the ILQG plan is the first start (certificate_starts.h).
+  const std::size_t from_plan = ilqg_controls ? 0 : runs->size();
   std::vector<std::pair<std::string, const std::vector<Control>*>> chosen;
   if (ilqg_controls) chosen.push_back({"ilqg plan", ilqg_controls});
-  for (std::size_t i : order) {
-    if (static_cast<int>(chosen.size()) >= options.polished_starts + (ilqg_controls ? 1 : 0)) break;
+  const auto slots = static_cast<std::size_t>(std::max(options.polished_starts, 0));
+  for (std::size_t i : cheapest_distinct_runs(reports, slots, from_plan)) {
     chosen.push_back({(*runs)[i].report.label, &(*runs)[i].kept.point.controls});
   }
   std::vector<StartRun> polished_runs;

@@ -38,8 +38,8 @@ struct CertifyOptions {
   // start from their optima too ("from motor", "from pneumatic").
   bool cross_starts = true;
   // Under the hard law: the mode-schedule polish (certify/mode_polish.h) of the
-  // cheapest `polished_starts` distinct starts and of the ILQG plan, each reported as
-  // a start "modes of LABEL".
+  // ILQG plan and of the cheapest `polished_starts` distinct other starts (IPOPT's run
+  // from the plan is not one of them), each reported as a start "modes of LABEL".
   bool mode_polish = true;
   int polished_starts = 2;
   ModePolishOptions polish;

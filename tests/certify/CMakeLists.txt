@@ -1,6 +1,6 @@
 # test_certify: the IPOPT certificate (certify/) against the paper's best known cost
 # and a tightly converged ILQG (so this test links the engine; the library does not).
-has_add_test(test_certify test_certificate.cpp test_mode_polish.cpp)
+has_add_test(test_certify test_certificate.cpp test_mode_polish.cpp test_polish_sources.cpp)
 target_link_libraries(test_certify PRIVATE has_certify has_ankle)
 
 # The default plan against the certificate on the paper's twelve runs (issue 8's fixed
