@@ -36,7 +36,8 @@ struct IlqgOptions {
   double mu_max = 1e10;
   double mu_factor = 1.6;
   double armijo = 1e-4;              // accept a step that gains this fraction of the predicted decrease
-  int line_search_steps = 12;        // alpha = 1, 1/2, ..., 2^-11
+  int line_search_steps = 12;        // alpha = 1, r, ..., r^11
+  double line_search_ratio = 0.5;    // r: each trial's alpha over the one before, in (0, 1)
   const std::atomic<bool>* cancel = nullptr;  // a set flag stops the solve at the next iteration
   // A second such flag, for a solve that two parties may stop: a speculative solve is
   // dropped by its owner (abandon) and still stops when the plan is cancelled.
@@ -45,7 +46,7 @@ struct IlqgOptions {
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   // Given a pool: while it has an idle core (ThreadPool::has_idle_core), each
   // iteration's derivatives go in two halves and its line-search trials in pairs
-  // (alpha, alpha / 2), one half or trial on an idle thread with a clone of the plant,
+  // (alpha, r alpha), one half or trial on an idle thread with a clone of the plant,
   // the other on the solving thread (engine/offered_task.h). The result is the serial
   // one to the bit: the trials are judged in the serial order. An offer costs
   // microseconds, so this is done only for a plant whose initial rollout took at least

@@ -336,16 +336,17 @@ bool IlqgSolver<NX, NU>::line_search(const ExpectedDecrease& expected, double* n
   trial_controls_.resize(n_);
   const int steps = options_.line_search_steps;
   bool accepted = false;
+  const double ratio = options_.line_search_ratio;
   double alpha = 1.0;
-  for (int step = 0; step < steps; ++step, alpha *= 0.5) {
+  for (int step = 0; step < steps; ++step, alpha *= ratio) {
     Plant<NX, NU>* other = feasible_ && step + 1 < steps ? helper() : nullptr;
     Trial second;
     std::optional<OfferedTask> offered;
     if (other) {
       pair_states_.resize(n_ + 1);
       pair_controls_.resize(n_);
-      offered.emplace(*options_.pool, [&, half = 0.5 * alpha] {
-        second = try_step(*other, half, expected, &pair_states_, &pair_controls_);
+      offered.emplace(*options_.pool, [&, next = ratio * alpha] {
+        second = try_step(*other, next, expected, &pair_states_, &pair_controls_);
       });
     }
     const Trial first = try_step(dynamics_, alpha, expected, &trial_states_, &trial_controls_);
@@ -358,7 +359,7 @@ bool IlqgSolver<NX, NU>::line_search(const ExpectedDecrease& expected, double* n
     if (!offered) continue;
     offered->join();
     ++step;
-    alpha *= 0.5;
+    alpha *= ratio;
     if (second.accepted) {
       trial_states_.swap(pair_states_);
       trial_controls_.swap(pair_controls_);

@@ -5,6 +5,7 @@
 // it too: the solver's two threads must share nothing but what they read.
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <mutex>
 #include <stdexcept>
@@ -241,6 +242,38 @@ TEST(ParallelSolve, SharingWithAWorkerGivesTheSerialSolveBitForBit) {
   EXPECT_GT(split_off.linearizations.load(), 0);
   EXPECT_GT(second_of_pair(a), 0);  // the worker's trials were the accepted ones at times
   EXPECT_LT(a.accepted_steps.size(), static_cast<std::size_t>(a.iterations));  // and failures
+}
+
+// True when alpha is ratio^j for a whole j in [0, steps), to rounding.
+bool on_the_schedule(double alpha, double ratio, int steps) {
+  const double j = std::log(alpha) / std::log(ratio);
+  return std::abs(j - std::round(j)) < 1e-9 && std::round(j) >= 0.0 && std::round(j) < steps;
+}
+
+// Another line-search schedule (IlqgOptions::line_search_ratio 0.3, 6 trials, as an MPC
+// setting might use): every accepted alpha is a power of 0.3 below 0.3^6, at least one
+// is shorter than the full step, and the shared solve is still the serial one. Catches
+// the ratio ignored (alphas of 1/2) by the serial loop or by a pair's second trial.
+TEST(ParallelSolve, ALineSearchRatioSetsEveryTrialsAlpha) {
+  ThreadPool pool(1);
+  AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  const OptimalControlProblem problem = test::paper_problem(test::kCase1, ActuatorSet::kHybrid);
+  IlqgOptions serial;
+  serial.max_iterations = 60;
+  serial.line_search_steps = 6;
+  serial.line_search_ratio = 0.3;
+  IlqgOptions shared = serial;
+  shared.pool = &pool;
+  shared.pool_min_rollout_ms = 0.0;
+  const IlqgResult a = solve_ilqg(dynamics, problem, test::zero_controls(), serial);
+  const IlqgResult b = solve_ilqg(dynamics, problem, test::zero_controls(), shared);
+  expect_identical(b, a);
+  int shorter = 0;
+  for (const AcceptedStep& s : a.accepted_steps) {
+    EXPECT_TRUE(on_the_schedule(s.alpha, 0.3, 6)) << s.alpha;
+    shorter += s.alpha < 1.0;
+  }
+  EXPECT_GT(shorter, 0);
 }
 
 // The feasibility-driven start: the gapped iterations keep a serial line search (their
