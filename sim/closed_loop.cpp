@@ -36,6 +36,7 @@ class Controller {
     const int minimum = static_cast<int>(std::lround(settings_.mpc_min_horizon_s / planner_.dt()));
     const MpcReplan next = mpc_replan(problem_, plan_, k, shift, x, minimum);
     IlqgResult r = solve_ilqg(planner_, next.problem, next.warm_start, replan_options_, &workspace_);
+    if (settings_.on_replan) settings_.on_replan(next, replan_options_, r);
     replan_options_ = mpc_replan_options(base_options_, r.mu, r.termination);
     plan_ = std::move(r.plan);
     planned_at_ = k;

@@ -14,6 +14,7 @@
 #include "ankle/problem.h"
 #include "ankle/trajectory.h"
 #include "model/reference_dynamics.h"
+#include "sim/control_law.h"
 #include "sim/disturbance.h"
 #include "sim/run_mode.h"
 
@@ -37,6 +38,9 @@ struct ClosedLoopSettings {
   }();
   Disturbance disturbance;
   std::optional<PlantParameters> plant;  // the simulated plant; default: the model's own
+  // MPC: sees each re-plan as it was solved (its problem, warm start and solver
+  // options) and its result, e.g. to solve the same re-plans again with other settings.
+  std::function<void(const MpcReplan&, const IlqgOptions&, const IlqgResult&)> on_replan;
 };
 
 struct ExecutedStep {

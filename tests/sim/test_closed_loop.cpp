@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "ankle/analytic_dynamics.h"
 #include "ankle/best_optimum.h"
@@ -85,6 +86,40 @@ TEST(ClosedLoop, FeedbackAndMpcRecoverFromAPushThatLeavesOpenLoopFarOff) {
   EXPECT_LT(std::abs(mpc.final_state[kTheta]), 0.01);
   EXPECT_LT(std::abs(mpc.final_state[kOmega]), 0.1);
   EXPECT_EQ(mpc.replans, 150);
+}
+
+// The re-plan observer sees every re-plan as solved: once per re-plan, each with the
+// options the carried mu gave it (the last one's result through mpc_replan_options),
+// and a result whose plan spans the re-plan's own horizon. Catches an observer that is
+// skipped, called before the solve, or handed the base options.
+TEST(ClosedLoop, TheReplanObserverSeesEachReplanAsSolved) {
+  CaseOne c;
+  ClosedLoopSettings settings;
+  settings.mode = RunMode::kMpc;
+  settings.disturbance = kPush;
+  struct Seen {
+    int horizon, planned_knots;
+    double mu_initial, mu;
+    IlqgTermination termination;
+  };
+  std::vector<Seen> seen;
+  settings.on_replan = [&](const MpcReplan& r, const IlqgOptions& o, const IlqgResult& result) {
+    seen.push_back({r.problem.horizon, static_cast<int>(result.plan.controls.size()), o.mu_initial, result.mu,
+                    result.termination});
+  };
+  const ClosedLoopResult mpc = run_closed_loop(c.model.get(), c.problem, c.plan, c.planner, settings);
+  ASSERT_EQ(static_cast<int>(seen.size()), mpc.replans);
+  ASSERT_GT(mpc.replans, 1);
+  EXPECT_EQ(seen[0].mu_initial, settings.mpc_ilqg.mu_initial);
+  int carried = 0;  // re-plans that started above the base mu
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_EQ(seen[i].planned_knots, seen[i].horizon) << i;
+    if (i == 0) continue;
+    const IlqgOptions expected = mpc_replan_options(settings.mpc_ilqg, seen[i - 1].mu, seen[i - 1].termination);
+    EXPECT_EQ(seen[i].mu_initial, expected.mu_initial) << i;
+    carried += seen[i].mu_initial > settings.mpc_ilqg.mu_initial;
+  }
+  EXPECT_GT(carried, 0);  // the push's re-plans raise mu: the check above is not vacuous
 }
 
 TEST(ClosedLoop, MpcHoldsTheTargetAfterTheDeadline) {
