@@ -38,3 +38,9 @@ target_link_libraries(bench_soak PRIVATE has_studio_core benchmark::benchmark_ma
 add_executable(paper_polish_report paper_polish_report.cpp)
 target_compile_options(paper_polish_report PRIVATE ${HAS_WARNINGS})
 target_link_libraries(paper_polish_report PRIVATE has_ankle benchmark::benchmark)
+
+# MPC's line-search and iteration settings judged in closed loop on the paper's twelve
+# runs under four disturbances: executed cost and re-plan times (docs/benchmarks.md).
+add_executable(mpc_settings_report mpc_settings_report.cpp)
+target_compile_options(mpc_settings_report PRIVATE ${HAS_WARNINGS})
+target_link_libraries(mpc_settings_report PRIVATE has_sim benchmark::benchmark)
