@@ -8,6 +8,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <mutex>
+#include <utility>
 #include <stdexcept>
 #include <thread>
 
@@ -217,6 +218,18 @@ int second_of_pair(const IlqgResult& r) {
   return count;
 }
 
+// Case 1 hybrid from zero controls, solved serially and again with `pool`'s worker
+// sharing the work (the analytic plant too: pool_min_rollout_ms = 0).
+std::pair<IlqgResult, IlqgResult> serial_and_shared(DynamicsModel& dynamics, const IlqgOptions& serial,
+                                                    ThreadPool& pool) {
+  const OptimalControlProblem problem = test::paper_problem(test::kCase1, ActuatorSet::kHybrid);
+  IlqgOptions shared = serial;
+  shared.pool = &pool;
+  shared.pool_min_rollout_ms = 0.0;
+  return {solve_ilqg(dynamics, problem, test::zero_controls(), serial),
+          solve_ilqg(dynamics, problem, test::zero_controls(), shared)};
+}
+
 // Case 1 hybrid under the hard law: many failed line searches (all 12 trials, six
 // pairs) and steps accepted at either trial of a pair. A pair judged out of order, a
 // worker's trial left in the wrong buffers, a half of the derivatives missed or done
@@ -228,14 +241,9 @@ TEST(ParallelSolve, SharingWithAWorkerGivesTheSerialSolveBitForBit) {
   CloneCounting dynamics(std::make_unique<AnalyticDynamics>(test::analytic_dynamics(SlackLaw::kHard, 0.01)),
                          nullptr);
   dynamics.count_clones_in(&split_off);
-  const OptimalControlProblem problem = test::paper_problem(test::kCase1, ActuatorSet::kHybrid);
   IlqgOptions serial;
   serial.max_iterations = 60;
-  IlqgOptions shared = serial;
-  shared.pool = &pool;
-  shared.pool_min_rollout_ms = 0.0;
-  const IlqgResult a = solve_ilqg(dynamics, problem, test::zero_controls(), serial);
-  const IlqgResult b = solve_ilqg(dynamics, problem, test::zero_controls(), shared);
+  const auto [a, b] = serial_and_shared(dynamics, serial, pool);
   expect_identical(b, a);
   // The split path was taken: the clone rolled out trials and linearised knots.
   EXPECT_GT(split_off.steps.load(), 0);
@@ -257,16 +265,11 @@ bool on_the_schedule(double alpha, double ratio, int steps) {
 TEST(ParallelSolve, ALineSearchRatioSetsEveryTrialsAlpha) {
   ThreadPool pool(1);
   AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);
-  const OptimalControlProblem problem = test::paper_problem(test::kCase1, ActuatorSet::kHybrid);
   IlqgOptions serial;
   serial.max_iterations = 60;
   serial.line_search_steps = 6;
   serial.line_search_ratio = 0.3;
-  IlqgOptions shared = serial;
-  shared.pool = &pool;
-  shared.pool_min_rollout_ms = 0.0;
-  const IlqgResult a = solve_ilqg(dynamics, problem, test::zero_controls(), serial);
-  const IlqgResult b = solve_ilqg(dynamics, problem, test::zero_controls(), shared);
+  const auto [a, b] = serial_and_shared(dynamics, serial, pool);
   expect_identical(b, a);
   int shorter = 0;
   for (const AcceptedStep& s : a.accepted_steps) {
