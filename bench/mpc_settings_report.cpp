@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "ankle/best_optimum.h"
@@ -26,11 +27,13 @@ struct Loop {
   OptimalControlProblem problem;
   Trajectory plan;
   Disturbance disturbance;
+  std::string run;  // the paper run: "case 2 hybrid, default Wu"
 };
 
 struct Replan {
   MpcReplan replan;
   IlqgOptions options;  // as solved in the shipped loop: its carried mu
+  std::string run;      // its loop's paper run
 };
 
 struct Setting {
@@ -62,7 +65,9 @@ std::vector<Loop> loops() {
         problem.cost.Wu = Wu;
         const auto dynamics = make_dynamics(Backend::kAnalytic);
         const Trajectory plan = plan_best(*dynamics, problem, SlackLaw::kHard, plant().slack_width).best.plan;
-        for (const Disturbance& d : kDisturbances) all.push_back({problem, plan, d});
+        const std::string run = std::string(case_name(which)) + " " + set_name(set) + ", " +
+                                (Wu[0] == 0.1 ? "default" : "printed") + " Wu";
+        for (const Disturbance& d : kDisturbances) all.push_back({problem, plan, d, run});
       }
     }
   }
@@ -90,8 +95,8 @@ ClosedLoopSettings mpc_settings(const Loop& loop, const Setting& setting) {
 double closed_loop_cost(const Loop& loop, const Setting& setting, std::vector<Replan>* replans) {
   ClosedLoopSettings settings = mpc_settings(loop, setting);
   if (replans) {
-    settings.on_replan = [replans](const MpcReplan& r, const IlqgOptions& o, const IlqgResult&) {
-      replans->push_back({r, o});
+    settings.on_replan = [replans, &loop](const MpcReplan& r, const IlqgOptions& o, const IlqgResult&) {
+      replans->push_back({r, o, loop.run});
     };
   }
   auto planner = make_dynamics(Backend::kAnalytic);
@@ -119,6 +124,29 @@ double fraction_below(const std::vector<double>& v, double bound) {
 struct Solved {
   std::vector<double> cost, ms;
 };
+
+// The shipped setting's re-plans by paper run (four loops each): the targets are per
+// re-plan, and the runs differ in how hard their re-plans are.
+void print_runs(const std::vector<Replan>& replans, const Solved& shipped, const std::vector<double>& best) {
+  std::vector<std::string> runs;
+  for (const Replan& r : replans) {
+    if (std::find(runs.begin(), runs.end(), r.run) == runs.end()) runs.push_back(r.run);
+  }
+  std::printf("\nThe shipped setting by paper run (its four loops):\n\n");
+  std::printf("| paper run | re-plans | within 1 %% | ms mean | ms p99 | ms max |\n|---|---|---|---|---|---|\n");
+  for (const std::string& run : runs) {
+    std::vector<double> ratio, ms;
+    for (std::size_t i = 0; i < replans.size(); ++i) {
+      if (replans[i].run != run) continue;
+      ratio.push_back(shipped.cost[i] / best[i]);
+      ms.push_back(shipped.ms[i]);
+    }
+    double mean = 0.0;
+    for (double t : ms) mean += t / static_cast<double>(ms.size());
+    std::printf("| %s | %zu | %.3f | %.3f | %.3f | %.3f |\n", run.c_str(), ms.size(), fraction_below(ratio, 1.01),
+                mean, percentile(ms, 0.99), percentile(ms, 1.0));
+  }
+}
 
 int run() {
   const std::vector<Loop> all = loops();
@@ -173,6 +201,7 @@ int run() {
     std::printf(" %.4f | %.4f | %.4f | %.4f |\n", percentile(loop_ratio, 0.1), percentile(loop_ratio, 0.5),
                 percentile(loop_ratio, 0.9), std::exp(log_sum / static_cast<double>(all.size())));
   }
+  print_runs(replans, solved[kShipped], best);
   return 0;
 }
 
