@@ -33,7 +33,7 @@ struct Loop {
 struct Replan {
   MpcReplan replan;
   IlqgOptions options;  // as solved in the shipped loop: its carried mu
-  std::string run;      // its loop's paper run
+  std::size_t loop;     // index of its closed loop
 };
 
 struct Setting {
@@ -92,11 +92,12 @@ ClosedLoopSettings mpc_settings(const Loop& loop, const Setting& setting) {
 
 // The executed cost of a closed loop under `setting`; `replans`, when given, receives
 // its re-plans.
-double closed_loop_cost(const Loop& loop, const Setting& setting, std::vector<Replan>* replans) {
+// `index` is the loop's own, for its re-plans.
+double closed_loop_cost(const Loop& loop, std::size_t index, const Setting& setting, std::vector<Replan>* replans) {
   ClosedLoopSettings settings = mpc_settings(loop, setting);
   if (replans) {
-    settings.on_replan = [replans, &loop](const MpcReplan& r, const IlqgOptions& o, const IlqgResult&) {
-      replans->push_back({r, o, loop.run});
+    settings.on_replan = [replans, index](const MpcReplan& r, const IlqgOptions& o, const IlqgResult&) {
+      replans->push_back({r, o, index});
     };
   }
   auto planner = make_dynamics(Backend::kAnalytic);
@@ -116,6 +117,12 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(std::lround(p * static_cast<double>(v.size() - 1)))];
 }
 
+double mean_of(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
 double fraction_below(const std::vector<double>& v, double bound) {
   return static_cast<double>(std::count_if(v.begin(), v.end(), [&](double x) { return x <= bound; })) /
          static_cast<double>(v.size());
@@ -123,41 +130,11 @@ double fraction_below(const std::vector<double>& v, double bound) {
 
 struct Solved {
   std::vector<double> cost, ms;
+  std::vector<double> ratio;  // cost over the cheapest any setting found for that re-plan
 };
 
-// The shipped setting's re-plans by paper run (four loops each): the targets are per
-// re-plan, and the runs differ in how hard their re-plans are.
-void print_runs(const std::vector<Replan>& replans, const Solved& shipped, const std::vector<double>& best) {
-  std::vector<std::string> runs;
-  for (const Replan& r : replans) {
-    if (std::find(runs.begin(), runs.end(), r.run) == runs.end()) runs.push_back(r.run);
-  }
-  std::printf("\nThe shipped setting by paper run (its four loops):\n\n");
-  std::printf("| paper run | re-plans | within 1 %% | ms mean | ms p99 | ms max |\n|---|---|---|---|---|---|\n");
-  for (const std::string& run : runs) {
-    std::vector<double> ratio, ms;
-    for (std::size_t i = 0; i < replans.size(); ++i) {
-      if (replans[i].run != run) continue;
-      ratio.push_back(shipped.cost[i] / best[i]);
-      ms.push_back(shipped.ms[i]);
-    }
-    double mean = 0.0;
-    for (double t : ms) mean += t / static_cast<double>(ms.size());
-    std::printf("| %s | %zu | %.3f | %.3f | %.3f | %.3f |\n", run.c_str(), ms.size(), fraction_below(ratio, 1.01),
-                mean, percentile(ms, 0.99), percentile(ms, 1.0));
-  }
-}
-
-int run() {
-  const std::vector<Loop> all = loops();
-  std::vector<Replan> replans;
-  std::vector<std::vector<double>> executed(kSettingCount);
-  for (const Loop& loop : all) {
-    executed[kShipped].push_back(closed_loop_cost(loop, kSettings[kShipped], &replans));
-    for (std::size_t s = 1; s + 1 < kSettingCount; ++s) {
-      executed[s].push_back(closed_loop_cost(loop, kSettings[s], nullptr));
-    }
-  }
+// Every setting solves every re-plan, from its warm start and carried mu.
+std::vector<Solved> solve_all(const std::vector<Replan>& replans) {
   auto planner = make_dynamics(Backend::kAnalytic);
   std::vector<Solved> solved(kSettingCount);
   for (std::size_t s = 0; s < kSettingCount; ++s) {
@@ -169,39 +146,74 @@ int run() {
       solved[s].ms.push_back(result.solve_ms);
     }
   }
-  std::vector<double> best(replans.size(), INFINITY);
-  for (const Solved& s : solved) {
-    for (std::size_t i = 0; i < replans.size(); ++i) best[i] = std::min(best[i], s.cost[i]);
+  for (std::size_t i = 0; i < replans.size(); ++i) {
+    double best = INFINITY;
+    for (const Solved& one : solved) best = std::min(best, one.cost[i]);
+    for (Solved& one : solved) one.ratio.push_back(one.cost[i] / best);
   }
-  std::printf("%zu closed loops, %zu re-plans. A re-plan's ratio: its cost over the cheapest any setting "
-              "found for it.\n\n",
-              all.size(), replans.size());
+  return solved;
+}
+
+// The shipped setting's re-plans by paper run (four loops each): the targets are per
+// re-plan, and the runs differ in how hard their re-plans are. loops() makes each run's
+// loops consecutive.
+void print_runs(const std::vector<Loop>& all, const std::vector<Replan>& replans, const Solved& shipped) {
+  std::printf("\nThe shipped setting by paper run (its four loops):\n\n");
+  std::printf("| paper run | re-plans | within 1 %% | ms mean | ms p99 | ms max |\n|---|---|---|---|---|---|\n");
+  for (std::size_t first = 0; first < all.size(); first += std::size(kDisturbances)) {
+    std::vector<double> ratio, ms;
+    for (std::size_t i = 0; i < replans.size(); ++i) {
+      if (all[replans[i].loop].run != all[first].run) continue;
+      ratio.push_back(shipped.ratio[i]);
+      ms.push_back(shipped.ms[i]);
+    }
+    std::printf("| %s | %zu | %.3f | %.3f | %.3f | %.3f |\n", all[first].run.c_str(), ms.size(),
+                fraction_below(ratio, 1.01), mean_of(ms), percentile(ms, 0.99), percentile(ms, 1.0));
+  }
+}
+
+// One row per setting: its re-plans' ratios and times, and its own closed loops' cost
+// against the shipped setting's (none for the converged reference).
+void print_settings(const std::vector<Solved>& solved, const std::vector<std::vector<double>>& executed) {
   std::printf("| trials, ratio, iterations | re-plans within 0.1 %% | within 1 %% | ratio p99 | worst | ms mean | "
               "ms p99 | ms max | closed-loop cost / shipped: p10 | median | p90 | geometric mean |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t s = 0; s < kSettingCount; ++s) {
-    std::vector<double> ratio;
-    for (std::size_t i = 0; i < replans.size(); ++i) ratio.push_back(solved[s].cost[i] / best[i]);
-    double mean = 0.0;
-    for (double ms : solved[s].ms) mean += ms / static_cast<double>(solved[s].ms.size());
+    const Solved& one = solved[s];
     std::printf("| %d, %g, %d | %.3f | %.3f | %.4f | %.4g | %.3f | %.3f | %.3f |", kSettings[s].line_search_steps,
-                kSettings[s].line_search_ratio, kSettings[s].max_iterations, fraction_below(ratio, 1.001), fraction_below(ratio, 1.01),
-                percentile(ratio, 0.99), percentile(ratio, 1.0), mean, percentile(solved[s].ms, 0.99),
-                percentile(solved[s].ms, 1.0));
+                kSettings[s].line_search_ratio, kSettings[s].max_iterations, fraction_below(one.ratio, 1.001),
+                fraction_below(one.ratio, 1.01), percentile(one.ratio, 0.99), percentile(one.ratio, 1.0),
+                mean_of(one.ms), percentile(one.ms, 0.99), percentile(one.ms, 1.0));
     if (executed[s].empty()) {
       std::printf(" | | | |\n");
       continue;
     }
-    std::vector<double> loop_ratio;
-    double log_sum = 0.0;
-    for (std::size_t i = 0; i < all.size(); ++i) {
+    std::vector<double> loop_ratio, log_ratio;
+    for (std::size_t i = 0; i < executed[s].size(); ++i) {
       loop_ratio.push_back(executed[s][i] / executed[kShipped][i]);
-      log_sum += std::log(loop_ratio.back());
+      log_ratio.push_back(std::log(loop_ratio.back()));
     }
     std::printf(" %.4f | %.4f | %.4f | %.4f |\n", percentile(loop_ratio, 0.1), percentile(loop_ratio, 0.5),
-                percentile(loop_ratio, 0.9), std::exp(log_sum / static_cast<double>(all.size())));
+                percentile(loop_ratio, 0.9), std::exp(mean_of(log_ratio)));
   }
-  print_runs(replans, solved[kShipped], best);
+}
+
+int run() {
+  const std::vector<Loop> all = loops();
+  std::vector<Replan> replans;
+  std::vector<std::vector<double>> executed(kSettingCount);  // the converged one runs no loop
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    executed[kShipped].push_back(closed_loop_cost(all[i], i, kSettings[kShipped], &replans));
+    for (std::size_t s = 1; s + 1 < kSettingCount; ++s) {
+      executed[s].push_back(closed_loop_cost(all[i], i, kSettings[s], nullptr));
+    }
+  }
+  const std::vector<Solved> solved = solve_all(replans);
+  std::printf("%zu closed loops, %zu re-plans. A re-plan's ratio: its cost over the cheapest any setting "
+              "found for it.\n\n",
+              all.size(), replans.size());
+  print_settings(solved, executed);
+  print_runs(all, replans, solved[kShipped]);
   return 0;
 }
 
