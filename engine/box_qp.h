@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "engine/cholesky.h"
+#include "engine/free_block_cholesky.h"
 
 namespace has::engine {
 

@@ -50,8 +50,9 @@ bool interior_newton_point(const BoxHessian<N>& H, const BoxVector<N>& g, const 
                            const BoxVector<N>& upper, BoxQpResult<N>* result) {
   BoxMask<N> movable{};
   for (int k = 0; k < N; ++k) movable[k] = lower[k] < upper[k];
-  cholesky<N>(restrict_to_free<N>(H, movable), &result->factor);
-  result->factor_free = movable;  // kept by projected Newton if its free set is this one
+  result->factor.ok = false;
+  factor_free_block<N>(H, movable, movable, &result->factor);
+  result->factor_free = movable;  // kept, or lent in part, to projected Newton's free set
   if (!result->factor.ok) return false;
   BoxVector<N> pinned = BoxVector<N>::Zero();
   for (int k = 0; k < N; ++k) if (!movable[k]) pinned[k] = lower[k];
@@ -66,13 +67,13 @@ bool interior_newton_point(const BoxHessian<N>& H, const BoxVector<N>& g, const 
 
 // The factor of H's block for `free`: the one already held when it was made for this
 // free set (the same input gives the same factor; projected Newton seldom changes its
-// free set once it has found it), else a new one.
+// free set once it has found it), else a new one that keeps what the held one shares.
 template <int N>
 void refactor_if_stale(const BoxHessian<N>& H, const BoxMask<N>& free, BoxQpResult<N>* result) {
   bool same = result->factor.ok;
   for (int k = 0; k < N && same; ++k) same = result->factor_free[k] == free[k];  // inline, not memcmp
   if (same) return;
-  cholesky<N>(restrict_to_free<N>(H, free), &result->factor);
+  factor_free_block<N>(H, free, result->factor_free, &result->factor);
   result->factor_free = free;
 }
 

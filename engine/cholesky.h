@@ -15,7 +15,7 @@ namespace has::engine {
 
 template <int N>
 struct CholeskyFactor {
-  Eigen::Matrix<double, N, N> L;  // the factor in the lower triangle; above it, H's entries
+  Eigen::Matrix<double, N, N> L;  // the factor in the lower triangle (solves read no more)
   Eigen::Matrix<double, N, 1> inverse_diagonal;  // 1 / L_kk, for solves that multiply
   bool ok = false;                // false: H is not positive definite (L is partial)
 };

@@ -3,6 +3,7 @@
 has_add_test(test_engine
   test_box_qp.cpp
   test_cholesky.cpp
+  test_free_block_cholesky.cpp
   test_ilqg.cpp
   test_optimality.cpp
   test_backends.cpp
