@@ -38,6 +38,11 @@ struct IlqgOptions {
   double armijo = 1e-4;              // accept a step that gains this fraction of the predicted decrease
   int line_search_steps = 12;        // alpha = 1, r, ..., r^11
   double line_search_ratio = 0.5;    // r: each trial's alpha over the one before, in (0, 1)
+  // For a plant that shares no work (below pool_min_rollout_ms, or no pool), the
+  // trials' forward passes go in pairs (alpha, r alpha), interleaved knot by knot on
+  // the solving thread: two independent chains of steps overlap in the core. The
+  // result is the same to the bit either way; false only to measure what it saves.
+  bool interleave_trial_pairs = true;
   const std::atomic<bool>* cancel = nullptr;  // a set flag stops the solve at the next iteration
   // A second such flag, for a solve that two parties may stop: a speculative solve is
   // dropped by its owner (abandon) and still stops when the plan is cancelled.
@@ -102,7 +107,7 @@ struct IlqgResult {
 };
 
 // The solver's storage per knot (A_k, B_k, the feedforward terms and gains, the line
-// search's trial rollout), for a caller that solves again and again (MPC re-plans every
+// search's trial rollouts), for a caller that solves again and again (MPC re-plans every
 // control step): a solve given one reuses its vectors instead of allocating them anew.
 // Scratch only: a solve overwrites every entry it reads (the feedforward terms, the
 // box QP's warm starts, start from zero as without a workspace), so the result does
@@ -116,6 +121,8 @@ struct IlqgWorkspace {
   std::vector<typename D::FeedbackGain> gains;
   std::vector<typename D::State> trial_states;
   std::vector<typename D::Control> trial_controls;
+  std::vector<typename D::State> pair_states;  // a trial pair's second
+  std::vector<typename D::Control> pair_controls;
 };
 
 // Solves from the given initial control sequence (horizon entries; projected into the

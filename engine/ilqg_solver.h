@@ -84,8 +84,12 @@ class IlqgSolver {
   Trial try_step(Plant<NX, NU>& plant, double alpha, const ExpectedDecrease& expected,
                  std::vector<State>* states, std::vector<Control>* controls);
   void take_step(const Trial& trial, double alpha, double* new_cost);
+  Control trial_control(int k, double alpha, const State& x) const;
   void forward_pass(Plant<NX, NU>& plant, double alpha, std::vector<State>* states,
                     std::vector<Control>* controls);
+  void forward_pass_pair(Plant<NX, NU>& plant, double alpha_a, double alpha_b);
+  Trial judge(double alpha, const ExpectedDecrease& expected, const std::vector<State>& states,
+              const std::vector<Control>& controls) const;
   double predicted_decrease(const ExpectedDecrease& expected, double alpha,
                             const std::vector<State>& trial_states) const;
   bool acceptable(double decrease, double predicted) const;
@@ -102,6 +106,8 @@ class IlqgSolver {
     gains_.swap(workspace_->gains);
     trial_states_.swap(workspace_->trial_states);
     trial_controls_.swap(workspace_->trial_controls);
+    pair_states_.swap(workspace_->pair_states);
+    pair_controls_.swap(workspace_->pair_controls);
   }
 
   Plant<NX, NU>& dynamics_;
@@ -116,8 +122,8 @@ class IlqgSolver {
   std::vector<FeedbackGain> gains_;
   std::vector<State> trial_states_;
   std::vector<Control> trial_controls_;
-  // With options.pool: the clone of the plant a worker uses, and the buffers of the
-  // second trial of a pair.
+  // With options.pool: the clone of the plant a worker uses. The buffers of the second
+  // trial of a pair (on the worker or interleaved here).
   bool offer_work_ = false;  // options.pool given, and the plant slow enough to share
   std::unique_ptr<Plant<NX, NU>> helper_;
   std::vector<State> pair_states_;
@@ -262,15 +268,20 @@ bool IlqgSolver<NX, NU>::backward_pass(ExpectedDecrease* expected) {
   return ok;
 }
 
+// The line search's control at knot k for step alpha: eq. (18) from state x, clamped.
+template <int NX, int NU>
+typename IlqgSolver<NX, NU>::Control IlqgSolver<NX, NU>::trial_control(int k, double alpha, const State& x) const {
+  const Trajectory<NX, NU>& plan = result_.plan;
+  const Control u = plan.controls[k] + alpha * feedforward_[k] + gains_[k] * (x - plan.states[k]);
+  return u.cwiseMax(problem_.lower).cwiseMin(problem_.upper);
+}
+
 template <int NX, int NU>
 void IlqgSolver<NX, NU>::forward_pass(Plant<NX, NU>& plant, double alpha, std::vector<State>* states,
                                       std::vector<Control>* controls) {
-  const Trajectory<NX, NU>& plan = result_.plan;
   (*states)[0] = problem_.x0;
   for (int k = 0; k < n_; ++k) {
-    const Control u = plan.controls[k] + alpha * feedforward_[k] +
-                      gains_[k] * ((*states)[k] - plan.states[k]);
-    (*controls)[k] = u.cwiseMax(problem_.lower).cwiseMin(problem_.upper);
+    (*controls)[k] = trial_control(k, alpha, (*states)[k]);
     const State next = plant.step_at(k, (*states)[k], (*controls)[k]);
     if (feasible_) {
       (*states)[k + 1] = next;
@@ -278,6 +289,25 @@ void IlqgSolver<NX, NU>::forward_pass(Plant<NX, NU>& plant, double alpha, std::v
       trial_next_[k + 1] = next;
       (*states)[k + 1] = next - (1.0 - alpha) * gaps_[k + 1];
     }
+  }
+}
+
+// Two feasible forward passes on one plant, a knot of each in turn. Each rollout is a
+// chain of dependent steps; two independent chains overlap in the core, so the pair
+// takes less than twice one pass (docs/benchmarks.md). Each is the serial pass to the bit.
+template <int NX, int NU>
+void IlqgSolver<NX, NU>::forward_pass_pair(Plant<NX, NU>& plant, double alpha_a, double alpha_b) {
+  std::vector<State>& xa = trial_states_;
+  std::vector<Control>& ua = trial_controls_;
+  std::vector<State>& xb = pair_states_;
+  std::vector<Control>& ub = pair_controls_;
+  xa[0] = problem_.x0;
+  xb[0] = problem_.x0;
+  for (int k = 0; k < n_; ++k) {
+    ua[k] = trial_control(k, alpha_a, xa[k]);
+    ub[k] = trial_control(k, alpha_b, xb[k]);
+    xa[k + 1] = plant.step_at(k, xa[k], ua[k]);
+    xb[k + 1] = plant.step_at(k, xb[k], ub[k]);
   }
 }
 
@@ -302,6 +332,19 @@ bool IlqgSolver<NX, NU>::acceptable(double decrease, double predicted) const {
   return decrease > 0.0 && (predicted <= 0.0 || decrease > options_.armijo * predicted);
 }
 
+// A trial's states and controls judged by the Armijo rule (acceptable). Reads only
+// the solver's plan and gaps, so two trials are judged at once on two threads.
+template <int NX, int NU>
+Trial IlqgSolver<NX, NU>::judge(double alpha, const ExpectedDecrease& expected, const std::vector<State>& states,
+                                const std::vector<Control>& controls) const {
+  Trial trial;
+  if (!all_finite(states)) return trial;
+  trial.cost = cost_.total(states, controls);
+  trial.predicted = predicted_decrease(expected, alpha, states);
+  trial.accepted = acceptable(result_.cost - trial.cost, trial.predicted);
+  return trial;
+}
+
 // The forward pass of step alpha on `plant` into the given buffers, judged. Touches
 // no other member, so that two run at once on two plants (feasible only: FDDP's
 // gapped pass also writes trial_next_).
@@ -309,12 +352,7 @@ template <int NX, int NU>
 Trial IlqgSolver<NX, NU>::try_step(Plant<NX, NU>& plant, double alpha, const ExpectedDecrease& expected,
                                    std::vector<State>* states, std::vector<Control>* controls) {
   forward_pass(plant, alpha, states, controls);
-  Trial trial;
-  if (!all_finite(*states)) return trial;
-  trial.cost = cost_.total(*states, *controls);
-  trial.predicted = predicted_decrease(expected, alpha, *states);
-  trial.accepted = acceptable(result_.cost - trial.cost, trial.predicted);
-  return trial;
+  return judge(alpha, expected, *states, *controls);
 }
 
 template <int NX, int NU>
@@ -325,10 +363,12 @@ void IlqgSolver<NX, NU>::take_step(const Trial& trial, double alpha, double* new
 }
 
 // Backtracking on alpha: accept the first step that lowers the true cost by at least a
-// fraction of what the quadratic model predicted. Never accepts a higher cost. With a
-// helper the steps go in pairs, the second on a worker, and are judged in the same
-// order, so the accepted step is the serial one; the second is dropped unstarted, or
-// its result ignored, when the first is accepted.
+// fraction of what the quadratic model predicted. Never accepts a higher cost. The
+// steps go in pairs (alpha, r alpha) where that is cheaper: with a helper the second
+// runs on a worker; for a fast plant (no work offered) both run here, interleaved.
+// Either way they are judged in the serial order, so the accepted step is the serial
+// one; a second trial is dropped unstarted, or its result ignored, when the first is
+// accepted.
 template <int NX, int NU>
 bool IlqgSolver<NX, NU>::line_search(const ExpectedDecrease& expected, double* new_cost) {
   const auto start = Clock::now();
@@ -339,27 +379,38 @@ bool IlqgSolver<NX, NU>::line_search(const ExpectedDecrease& expected, double* n
   const double ratio = options_.line_search_ratio;
   double alpha = 1.0;
   for (int step = 0; step < steps; ++step, alpha *= ratio) {
-    Plant<NX, NU>* other = feasible_ && step + 1 < steps ? helper() : nullptr;
-    Trial second;
-    std::optional<OfferedTask> offered;
-    if (other) {
+    const bool paired = feasible_ && step + 1 < steps;
+    Plant<NX, NU>* other = paired ? helper() : nullptr;
+    // The full step alone: converging solves mostly take it, and then its pair is waste.
+    const bool interleaved = paired && step > 0 && !offer_work_ && options_.interleave_trial_pairs;
+    if (other || interleaved) {
       pair_states_.resize(n_ + 1);
       pair_controls_.resize(n_);
+    }
+    Trial first, second;
+    std::optional<OfferedTask> offered;
+    if (other) {
       offered.emplace(*options_.pool, [&, next = ratio * alpha] {
         second = try_step(*other, next, expected, &pair_states_, &pair_controls_);
       });
+      first = try_step(dynamics_, alpha, expected, &trial_states_, &trial_controls_);
+    } else if (interleaved) {
+      forward_pass_pair(dynamics_, alpha, ratio * alpha);
+      first = judge(alpha, expected, trial_states_, trial_controls_);
+    } else {
+      first = try_step(dynamics_, alpha, expected, &trial_states_, &trial_controls_);
     }
-    const Trial first = try_step(dynamics_, alpha, expected, &trial_states_, &trial_controls_);
     if (first.accepted) {
       if (offered) offered->cancel();
       take_step(first, alpha, new_cost);
       accepted = true;
       break;
     }
-    if (!offered) continue;
-    offered->join();
+    if (!offered && !interleaved) continue;
+    if (offered) offered->join();
     ++step;
     alpha *= ratio;
+    if (interleaved) second = judge(alpha, expected, pair_states_, pair_controls_);
     if (second.accepted) {
       trial_states_.swap(pair_states_);
       trial_controls_.swap(pair_controls_);

@@ -1,7 +1,7 @@
 // Work a solve offers to the pool (engine/offered_task.h) and the solver that offers
 // it (IlqgOptions::pool): a worker runs an offered task or the owner takes it back,
 // never both, and a solve that shares its derivatives and line-search trials with a
-// worker gives the serial solve to the bit. In test_planner, so ThreadSanitizer runs
+// worker gives the serial solve to the bit; so do trials paired on the solving thread. In test_planner, so ThreadSanitizer runs
 // it too: the solver's two threads must share nothing but what they read.
 #include <atomic>
 #include <chrono>
@@ -250,6 +250,33 @@ TEST(ParallelSolve, SharingWithAWorkerGivesTheSerialSolveBitForBit) {
   EXPECT_GT(split_off.linearizations.load(), 0);
   EXPECT_GT(second_of_pair(a), 0);  // the worker's trials were the accepted ones at times
   EXPECT_LT(a.accepted_steps.size(), static_cast<std::size_t>(a.iterations));  // and failures
+}
+
+// Without a worker, a fast plant's trials after the full step go in interleaved pairs
+// (r, r^2), (r^3, r^4), ... on the solving thread (IlqgOptions::interleave_trial_pairs).
+// Case 1 hybrid under the hard law accepts steps at either trial of such a pair and
+// fails whole line searches. A pair judged out of order, its second trial's buffers
+// not swapped in, or a trial rolled out with the other's alpha changes the iterates.
+TEST(TrialPairs, InterleavedGiveTheOneAtATimeSolveBitForBit) {
+  AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  const OptimalControlProblem problem = test::paper_problem(test::kCase1, ActuatorSet::kHybrid);
+  IlqgOptions one_at_a_time;
+  one_at_a_time.max_iterations = 60;
+  one_at_a_time.interleave_trial_pairs = false;
+  IlqgOptions interleaved = one_at_a_time;
+  interleaved.interleave_trial_pairs = true;
+  const IlqgResult a = solve_ilqg(dynamics, problem, test::zero_controls(), one_at_a_time);
+  const IlqgResult b = solve_ilqg(dynamics, problem, test::zero_controls(), interleaved);
+  expect_identical(b, a);
+  int firsts = 0, seconds = 0;
+  for (const AcceptedStep& s : a.accepted_steps) {
+    const long halvings = std::lround(-std::log2(s.alpha));
+    firsts += halvings % 2 == 1;
+    seconds += halvings > 0 && halvings % 2 == 0;
+  }
+  EXPECT_GT(firsts, 0);
+  EXPECT_GT(seconds, 0);
+  EXPECT_LT(a.accepted_steps.size(), static_cast<std::size_t>(a.iterations));  // failed searches too
 }
 
 // True when alpha is ratio^j for a whole j in [0, steps), to rounding.
