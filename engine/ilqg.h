@@ -59,6 +59,12 @@ struct IlqgOptions {
   // model's 5 us).
   ThreadPool* pool = nullptr;
   double pool_min_rollout_ms = 0.05;
+  // The returned gains come from one more backward pass, at the final trajectory (see
+  // IlqgResult::plan). false skips it, and the plan's gains are zero: an open-loop plan,
+  // the rest of the result the same to the bit. For a caller that applies only the
+  // first control, from the plan's own x0, where the gains multiply a zero state error
+  // (MPC re-planning every control step, sim/closed_loop.cpp).
+  bool final_gains = true;
   // Called after every accepted iteration with (iterations so far, cost): progress for
   // a terminal or a panel. Runs on the solving thread; keep it short.
   std::function<void(int, double)> on_iteration;
@@ -94,7 +100,7 @@ struct AcceptedStep {
 
 template <int NX, int NU>
 struct IlqgResult {
-  Trajectory<NX, NU> plan;                   // final trajectory with the gains of a backward pass at it
+  Trajectory<NX, NU> plan;                   // final trajectory with the gains of a backward pass at it (zero without final_gains)
   double cost = 0.0;
   std::vector<double> cost_history;   // cost of the initial rollout, then of each accepted iteration
   std::vector<AcceptedStep> accepted_steps;  // one per accepted iteration, in order

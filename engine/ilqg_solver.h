@@ -461,6 +461,10 @@ template <int NX, int NU>
 void IlqgSolver<NX, NU>::finish(IlqgTermination reason, bool derivatives_current) {
   result_.termination = reason;
   result_.mu = mu_;
+  if (!options_.final_gains) {
+    result_.plan.gains.assign(n_, FeedbackGain::Zero());
+    return;
+  }
   if (reason != IlqgTermination::kNonFiniteStart && reason != IlqgTermination::kCancelled) {
     if (!derivatives_current) linearize_all();
     ExpectedDecrease unused;

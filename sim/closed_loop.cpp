@@ -21,6 +21,11 @@ class Controller {
     // MuJoCo's derivatives and trials on two cores (IlqgOptions::pool), unless the
     // caller chose a pool.
     if (!base_options_.pool) base_options_.pool = &ThreadPool::shared();
+    // Re-planning every step, the loop applies each re-plan's first control at the
+    // re-plan's own x0 (mpc_control at 0 steps since), where the gains add nothing:
+    // the final backward pass that forms them is skipped. The studio's asynchronous
+    // MPC follows a plan between answers, with its gains.
+    if (settings.replan_every == 1) base_options_.final_gains = false;
     replan_options_ = base_options_;
   }
 

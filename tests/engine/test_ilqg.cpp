@@ -179,6 +179,35 @@ TEST(Ilqg, ReturnedGainsDoNotDependOnTheRegularisationTheSolveEndedWith) {
   EXPECT_GT(largest, 1.0) << "the gains are not trivially zero";
 }
 
+// IlqgOptions::final_gains = false skips the backward pass that forms the returned
+// gains: the plan's gains are zero and everything else is the full solve's, bit for
+// bit (the final pass must not move the plan, its cost or the mu handed on). Case 2
+// hybrid under the hard law ends at a large mu, where the skipped pass matters most.
+TEST(Ilqg, WithoutFinalGainsTheSolveIsTheSameAndItsGainsAreZero) {
+  const OptimalControlProblem problem = test::paper_problem(kCase2, ActuatorSet::kHybrid);
+  AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);
+  IlqgOptions with_gains;
+  with_gains.max_iterations = 40;
+  IlqgOptions without = with_gains;
+  without.final_gains = false;
+  const IlqgResult a = solve_ilqg(dynamics, problem, test::zero_controls(), with_gains);
+  const IlqgResult b = solve_ilqg(dynamics, problem, test::zero_controls(), without);
+  EXPECT_EQ(b.cost, a.cost);
+  EXPECT_EQ(b.cost_history, a.cost_history);
+  EXPECT_EQ(b.iterations, a.iterations);
+  EXPECT_EQ(b.termination, a.termination);
+  EXPECT_EQ(b.mu, a.mu);
+  ASSERT_EQ(b.plan.gains.size(), a.plan.gains.size());
+  double largest = 0.0;  // of the full solve's gains: not zero, so the check below means something
+  for (int k = 0; k < test::kHorizon; ++k) {
+    EXPECT_EQ(b.plan.controls[k], a.plan.controls[k]) << k;
+    EXPECT_EQ(b.plan.states[k + 1], a.plan.states[k + 1]) << k;
+    EXPECT_TRUE(b.plan.gains[k].isZero(0.0)) << k;
+    largest = std::max(largest, a.plan.gains[k].cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(largest, 1.0);
+}
+
 TEST(Ilqg, SmoothPaperProblemTerminatesConverged) {
   for (const State& x0 : {kCase1, kCase2}) {
     for (ActuatorSet set : test::kAllSets) {

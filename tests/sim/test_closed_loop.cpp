@@ -122,6 +122,37 @@ TEST(ClosedLoop, TheReplanObserverSeesEachReplanAsSolved) {
   EXPECT_GT(carried, 0);  // the push's re-plans raise mu: the check above is not vacuous
 }
 
+// Re-planning every step, each re-plan's first control is applied at its own x0, so
+// its gains are not formed (IlqgOptions::final_gains): the observer sees zero gains.
+// Re-planning every second step, the loop follows the plan one step past its x0 and
+// needs them: they are the full solve's. Catches the skip applied to every MPC run,
+// or to none.
+TEST(ClosedLoop, MpcFormsGainsOnlyWhenItFollowsAPlanBetweenReplans) {
+  CaseOne c;
+  for (const int every : {1, 2}) {
+    ClosedLoopSettings settings;
+    settings.mode = RunMode::kMpc;
+    settings.disturbance = kPush;
+    settings.replan_every = every;
+    int replans = 0, with_gains = 0, matching = 0;
+    settings.on_replan = [&](const MpcReplan& r, const IlqgOptions& o, const IlqgResult& result) {
+      ++replans;
+      bool any = false;
+      for (const FeedbackGain& gain : result.plan.gains) any = any || !gain.isZero(0.0);
+      with_gains += any;
+      IlqgOptions full = o;
+      full.final_gains = true;
+      full.pool = nullptr;
+      const IlqgResult again = solve_ilqg(c.planner, r.problem, r.warm_start, full);
+      matching += again.cost == result.cost && again.plan.gains == result.plan.gains;
+    };
+    run_closed_loop(c.model.get(), c.problem, c.plan, c.planner, settings);
+    ASSERT_GT(replans, 10) << every;
+    EXPECT_EQ(with_gains, every == 1 ? 0 : replans) << every;
+    EXPECT_EQ(matching, every == 1 ? 0 : replans) << every;
+  }
+}
+
 TEST(ClosedLoop, MpcHoldsTheTargetAfterTheDeadline) {
   CaseOne c;
   const State open = c.run(RunMode::kOpenLoop, kPush, 4.0).final_state;
