@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <optional>
 
 #include "engine/box_qp.h"
 #include "engine/ilqg.h"
@@ -40,6 +39,12 @@ struct Trial {
   bool accepted = false;
   double cost = 0.0;
   double predicted = 0.0;
+};
+
+// A round of the line search: one trial, or two (paired) judged in order.
+struct Round {
+  Trial first, second;
+  bool paired = false;
 };
 
 template <int NX, int NU>
@@ -81,6 +86,7 @@ class IlqgSolver {
   void linearize_range(Plant<NX, NU>& plant, int begin, int end);
   Plant<NX, NU>* helper();
   bool line_search(const ExpectedDecrease& expected, double* new_cost);
+  Round try_round(double alpha, const ExpectedDecrease& expected, bool pairable, bool interleave);
   Trial try_step(Plant<NX, NU>& plant, double alpha, const ExpectedDecrease& expected,
                  std::vector<State>* states, std::vector<Control>* controls);
   void take_step(const Trial& trial, double alpha, double* new_cost);
@@ -362,59 +368,66 @@ void IlqgSolver<NX, NU>::take_step(const Trial& trial, double alpha, double* new
   accepted_predicted_ = trial.predicted;
 }
 
+// One round of the line search: the trial of step alpha alone, or the pair (alpha,
+// r alpha) where that is cheaper. With a helper the second runs on a worker; for a
+// plant that offers no work (fast) both run here, interleaved, when `interleave` is
+// set. A pair's second is dropped unstarted, or not judged, when the first is accepted.
+template <int NX, int NU>
+Round IlqgSolver<NX, NU>::try_round(double alpha, const ExpectedDecrease& expected, bool pairable,
+                                    bool interleave) {
+  Round round;
+  Plant<NX, NU>* other = pairable ? helper() : nullptr;
+  const bool interleaved = !other && pairable && interleave && !offer_work_ && options_.interleave_trial_pairs;
+  round.paired = other || interleaved;
+  if (round.paired) {
+    pair_states_.resize(n_ + 1);
+    pair_controls_.resize(n_);
+  }
+  const double next = options_.line_search_ratio * alpha;
+  if (other) {
+    OfferedTask offered(*options_.pool, [&] {
+      round.second = try_step(*other, next, expected, &pair_states_, &pair_controls_);
+    });
+    round.first = try_step(dynamics_, alpha, expected, &trial_states_, &trial_controls_);
+    if (round.first.accepted) offered.cancel();
+    else offered.join();
+  } else if (interleaved) {
+    forward_pass_pair(dynamics_, alpha, next);
+    round.first = judge(alpha, expected, trial_states_, trial_controls_);
+    if (!round.first.accepted) round.second = judge(next, expected, pair_states_, pair_controls_);
+  } else {
+    round.first = try_step(dynamics_, alpha, expected, &trial_states_, &trial_controls_);
+  }
+  return round;
+}
+
 // Backtracking on alpha: accept the first step that lowers the true cost by at least a
 // fraction of what the quadratic model predicted. Never accepts a higher cost. The
-// steps go in pairs (alpha, r alpha) where that is cheaper: with a helper the second
-// runs on a worker; for a fast plant (no work offered) both run here, interleaved.
-// Either way they are judged in the serial order, so the accepted step is the serial
-// one; a second trial is dropped unstarted, or its result ignored, when the first is
-// accepted.
+// rounds judge their trials in the serial order, so the accepted step is the serial one.
 template <int NX, int NU>
 bool IlqgSolver<NX, NU>::line_search(const ExpectedDecrease& expected, double* new_cost) {
   const auto start = Clock::now();
   trial_states_.resize(n_ + 1);
   trial_controls_.resize(n_);
   const int steps = options_.line_search_steps;
-  bool accepted = false;
   const double ratio = options_.line_search_ratio;
+  bool accepted = false;
   double alpha = 1.0;
   for (int step = 0; step < steps; ++step, alpha *= ratio) {
-    const bool paired = feasible_ && step + 1 < steps;
-    Plant<NX, NU>* other = paired ? helper() : nullptr;
-    // The full step alone: converging solves mostly take it, and then its pair is waste.
-    const bool interleaved = paired && step > 0 && !offer_work_ && options_.interleave_trial_pairs;
-    if (other || interleaved) {
-      pair_states_.resize(n_ + 1);
-      pair_controls_.resize(n_);
-    }
-    Trial first, second;
-    std::optional<OfferedTask> offered;
-    if (other) {
-      offered.emplace(*options_.pool, [&, next = ratio * alpha] {
-        second = try_step(*other, next, expected, &pair_states_, &pair_controls_);
-      });
-      first = try_step(dynamics_, alpha, expected, &trial_states_, &trial_controls_);
-    } else if (interleaved) {
-      forward_pass_pair(dynamics_, alpha, ratio * alpha);
-      first = judge(alpha, expected, trial_states_, trial_controls_);
-    } else {
-      first = try_step(dynamics_, alpha, expected, &trial_states_, &trial_controls_);
-    }
-    if (first.accepted) {
-      if (offered) offered->cancel();
-      take_step(first, alpha, new_cost);
+    // The full step is not interleaved: converging solves mostly take it, and its pair is waste.
+    const Round round = try_round(alpha, expected, feasible_ && step + 1 < steps, step > 0);
+    if (round.first.accepted) {
+      take_step(round.first, alpha, new_cost);
       accepted = true;
       break;
     }
-    if (!offered && !interleaved) continue;
-    if (offered) offered->join();
+    if (!round.paired) continue;
     ++step;
     alpha *= ratio;
-    if (interleaved) second = judge(alpha, expected, pair_states_, pair_controls_);
-    if (second.accepted) {
+    if (round.second.accepted) {
       trial_states_.swap(pair_states_);
       trial_controls_.swap(pair_controls_);
-      take_step(second, alpha, new_cost);
+      take_step(round.second, alpha, new_cost);
       accepted = true;
       break;
     }
