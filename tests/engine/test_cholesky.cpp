@@ -10,6 +10,7 @@
 
 #include "engine/box_qp.h"
 #include "engine/cholesky.h"
+#include "test_matrices.h"
 
 namespace has {
 namespace {
@@ -17,26 +18,11 @@ namespace {
 template <int N>
 using Square = Eigen::Matrix<double, N, N>;
 
-// D M M' D + 1e-3 D^2 with D = diag(10^U(-6, 6)): positive definite, conditioning up to
-// about 1e24 relative, so that the factor's every entry takes part in the comparison.
-template <int N>
-Square<N> random_positive_definite(std::mt19937* rng) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  std::uniform_real_distribution<double> decade(-6.0, 6.0);
-  Square<N> M;
-  for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j) M(i, j) = normal(*rng);
-  Eigen::Matrix<double, N, 1> d;
-  for (int i = 0; i < N; ++i) d[i] = std::pow(10.0, decade(*rng));
-  const Square<N> S = M * M.transpose() + 1e-3 * Square<N>::Identity();
-  return d.asDiagonal() * S * d.asDiagonal();
-}
-
 template <int N>
 void expect_matches_eigen_bit_for_bit(int trials, unsigned seed) {
   std::mt19937 rng(seed);
   for (int t = 0; t < trials; ++t) {
-    Square<N> H = random_positive_definite<N>(&rng);
+    Square<N> H = test::random_positive_definite<N>(&rng);
     if (t % 4 == 1) {  // a free block as the QP factors it: one row and column fixed
       engine::BoxMask<N> free{};
       for (int k = 0; k < N; ++k) free[k] = k != t % N;
@@ -72,12 +58,7 @@ TEST(Cholesky, IsEigensLltFactorToTheBit) {
 // pivot), are refused like Eigen refuses them; a single positive entry is its root.
 TEST(Cholesky, RefusesWhatIsNotPositiveDefinite) {
   for (int bad = 0; bad < 3; ++bad) {
-    Square<3> H;
-    H << 4.0, 1.2, -0.6,
-         1.2, 2.5, 0.3,
-        -0.6, 0.3, 1.7;
-    // Lowering H(bad, bad) past its Schur complement's pivot makes that pivot negative.
-    H(bad, bad) -= 5.0;
+    const Square<3> H = test::negative_pivot_at(bad);
     engine::CholeskyFactor<3> f;
     engine::cholesky<3>(H, &f);
     EXPECT_FALSE(f.ok) << "negative pivot at " << bad;

@@ -10,6 +10,7 @@
 #include "engine/box_qp.h"
 #include "engine/cholesky.h"
 #include "engine/free_block_cholesky.h"
+#include "test_matrices.h"
 
 namespace has {
 namespace {
@@ -24,20 +25,6 @@ Mask<N> mask_of(int bits) {
   Mask<N> m{};
   for (int k = 0; k < N; ++k) m[k] = (bits >> k) & 1;
   return m;
-}
-
-// D M M' D + 1e-3 D^2 with D = diag(10^U(-6, 6)), as in test_cholesky.cpp.
-template <int N>
-Square<N> random_positive_definite(std::mt19937* rng) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  std::uniform_real_distribution<double> decade(-6.0, 6.0);
-  Square<N> M;
-  for (int i = 0; i < N; ++i)
-    for (int j = 0; j < N; ++j) M(i, j) = normal(*rng);
-  Eigen::Matrix<double, N, 1> d;
-  for (int i = 0; i < N; ++i) d[i] = std::pow(10.0, decade(*rng));
-  const Square<N> S = M * M.transpose() + 1e-3 * Square<N>::Identity();
-  return d.asDiagonal() * S * d.asDiagonal();
 }
 
 // The lower triangle, the pivots' reciprocals and the verdict are cholesky()'s.
@@ -56,7 +43,7 @@ template <int N>
 void expect_cholesky_of_padded_block(int trials, unsigned seed) {
   std::mt19937 rng(seed);
   for (int t = 0; t < trials; ++t) {
-    const Square<N> H = random_positive_definite<N>(&rng);
+    const Square<N> H = test::random_positive_definite<N>(&rng);
     for (int free_bits = 0; free_bits < (1 << N); ++free_bits) {
       const Mask<N> free = mask_of<N>(free_bits);
       engine::CholeskyFactor<N> reference;
@@ -85,11 +72,7 @@ TEST(FreeBlockCholesky, IsCholeskyOfTheIdentityPaddedBlock) {
 // lent alike, and factored when `bad` is fixed (its row and column are the identity's).
 TEST(FreeBlockCholesky, RefusesExactlyTheBlocksCholeskyRefuses) {
   for (int bad = 0; bad < 3; ++bad) {
-    Square<3> H;
-    H << 4.0, 1.2, -0.6,
-         1.2, 2.5, 0.3,
-        -0.6, 0.3, 1.7;
-    H(bad, bad) -= 5.0;
+    const Square<3> H = test::negative_pivot_at(bad);
     for (int free_bits = 0; free_bits < 8; ++free_bits) {
       const Mask<3> free = mask_of<3>(free_bits);
       engine::CholeskyFactor<3> reference;
