@@ -38,10 +38,10 @@ struct IlqgOptions {
   double armijo = 1e-4;              // accept a step that gains this fraction of the predicted decrease
   int line_search_steps = 12;        // alpha = 1, r, ..., r^11
   double line_search_ratio = 0.5;    // r: each trial's alpha over the one before, in (0, 1)
-  // For a plant that shares no work (below pool_min_rollout_ms, or no pool), the
-  // trials' forward passes go in pairs (alpha, r alpha), interleaved knot by knot on
-  // the solving thread: two independent chains of steps overlap in the core. The
-  // result is the same to the bit either way; false only to measure what it saves.
+  // For a fast plant (its initial rollout below pool_min_rollout_ms), the trials after
+  // the full step go in pairs (alpha, r alpha), interleaved knot by knot on the solving
+  // thread: two independent chains of steps overlap in the core. The result is the
+  // same to the bit either way; false only to measure what it saves.
   bool interleave_trial_pairs = true;
   const std::atomic<bool>* cancel = nullptr;  // a set flag stops the solve at the next iteration
   // A second such flag, for a solve that two parties may stop: a speculative solve is

@@ -130,7 +130,10 @@ class IlqgSolver {
   std::vector<Control> trial_controls_;
   // With options.pool: the clone of the plant a worker uses. The buffers of the second
   // trial of a pair (on the worker or interleaved here).
-  bool offer_work_ = false;  // options.pool given, and the plant slow enough to share
+  // A fast plant (initial rollout below pool_min_rollout_ms) interleaves its trial
+  // pairs; a slow one offers work, if options.pool is given.
+  bool fast_plant_ = false;
+  bool offer_work_ = false;
   std::unique_ptr<Plant<NX, NU>> helper_;
   std::vector<State> pair_states_;
   std::vector<Control> pair_controls_;
@@ -370,14 +373,15 @@ void IlqgSolver<NX, NU>::take_step(const Trial& trial, double alpha, double* new
 
 // One round of the line search: the trial of step alpha alone, or the pair (alpha,
 // r alpha) where that is cheaper. With a helper the second runs on a worker; for a
-// plant that offers no work (fast) both run here, interleaved, when `interleave` is
-// set. A pair's second is dropped unstarted, or not judged, when the first is accepted.
+// fast plant both run here, interleaved, when `interleave` is set (a plant's step
+// depends on k, x and u alone, so the order of the calls changes nothing). A pair's
+// second is dropped unstarted, or not judged, when the first is accepted.
 template <int NX, int NU>
 Round IlqgSolver<NX, NU>::try_round(double alpha, const ExpectedDecrease& expected, bool pairable,
                                     bool interleave) {
   Round round;
   Plant<NX, NU>* other = pairable ? helper() : nullptr;
-  const bool interleaved = !other && pairable && interleave && !offer_work_ && options_.interleave_trial_pairs;
+  const bool interleaved = !other && pairable && interleave && fast_plant_ && options_.interleave_trial_pairs;
   round.paired = other || interleaved;
   if (round.paired) {
     pair_states_.resize(n_ + 1);
@@ -532,7 +536,8 @@ IlqgResult<NX, NU> IlqgSolver<NX, NU>::solve(const std::vector<Control>& initial
   Trajectory<NX, NU>& plan = result_.plan;
   const bool finite = initialise(initial_controls, initial_states);
   result_.timing.rollout_ms = ms_since(start_time);
-  offer_work_ = options_.pool && result_.timing.rollout_ms >= options_.pool_min_rollout_ms;
+  fast_plant_ = result_.timing.rollout_ms < options_.pool_min_rollout_ms;
+  offer_work_ = options_.pool && !fast_plant_;
   if (!finite) {
     finish(IlqgTermination::kNonFiniteStart, false);
     result_.solve_ms = ms_since(start_time);
