@@ -128,13 +128,12 @@ class IlqgSolver {
   std::vector<FeedbackGain> gains_;
   std::vector<State> trial_states_;
   std::vector<Control> trial_controls_;
-  // With options.pool: the clone of the plant a worker uses. The buffers of the second
-  // trial of a pair (on the worker or interleaved here).
   // A fast plant (initial rollout below pool_min_rollout_ms) interleaves its trial
   // pairs; a slow one offers work, if options.pool is given.
   bool fast_plant_ = false;
   bool offer_work_ = false;
-  std::unique_ptr<Plant<NX, NU>> helper_;
+  std::unique_ptr<Plant<NX, NU>> helper_;  // the clone of the plant a worker uses
+  // The second trial of a pair (on the worker, or interleaved here).
   std::vector<State> pair_states_;
   std::vector<Control> pair_controls_;
   // Feasibility-driven DDP (Mastalli et al. 2020): while the states are a guess, not a

@@ -182,7 +182,7 @@ TEST(Ilqg, ReturnedGainsDoNotDependOnTheRegularisationTheSolveEndedWith) {
 // IlqgOptions::final_gains = false skips the backward pass that forms the returned
 // gains: the plan's gains are zero and everything else is the full solve's, bit for
 // bit (the final pass must not move the plan, its cost or the mu handed on). Case 2
-// hybrid under the hard law ends at a large mu, where the skipped pass matters most.
+// hybrid under the hard law, 40 iterations.
 TEST(Ilqg, WithoutFinalGainsTheSolveIsTheSameAndItsGainsAreZero) {
   const OptimalControlProblem problem = test::paper_problem(kCase2, ActuatorSet::kHybrid);
   AnalyticDynamics dynamics = test::analytic_dynamics(SlackLaw::kHard, 0.01);

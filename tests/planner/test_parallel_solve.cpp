@@ -1,8 +1,9 @@
 // Work a solve offers to the pool (engine/offered_task.h) and the solver that offers
 // it (IlqgOptions::pool): a worker runs an offered task or the owner takes it back,
 // never both, and a solve that shares its derivatives and line-search trials with a
-// worker gives the serial solve to the bit; so do trials paired on the solving thread. In test_planner, so ThreadSanitizer runs
-// it too: the solver's two threads must share nothing but what they read.
+// worker gives the serial solve to the bit; so do trials paired on the solving
+// thread. In test_planner, so ThreadSanitizer runs it too: the solver's two threads
+// must share nothing but what they read.
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -207,13 +208,14 @@ void expect_identical(const IlqgResult& a, const IlqgResult& b) {
   }
 }
 
-// The number of accepted steps shorter than the full step whose alpha was odd in the
-// pairs (1/2, 1/8, ...: the second trial of a pair, the worker's).
-int second_of_pair(const IlqgResult& r) {
+// The accepted steps shorter than the full step whose number of halvings has the
+// given parity: odd (1/2, 1/8, ...) is a worker pair's second trial and an interleaved
+// pair's first; even (1/4, 1/16, ...) an interleaved pair's second.
+int accepted_with_halvings(const IlqgResult& r, int parity) {
   int count = 0;
   for (const AcceptedStep& s : r.accepted_steps) {
-    const int halvings = static_cast<int>(std::lround(-std::log2(s.alpha)));
-    count += halvings % 2 == 1;
+    const long halvings = std::lround(-std::log2(s.alpha));
+    count += halvings > 0 && halvings % 2 == parity;
   }
   return count;
 }
@@ -248,7 +250,7 @@ TEST(ParallelSolve, SharingWithAWorkerGivesTheSerialSolveBitForBit) {
   // The split path was taken: the clone rolled out trials and linearised knots.
   EXPECT_GT(split_off.steps.load(), 0);
   EXPECT_GT(split_off.linearizations.load(), 0);
-  EXPECT_GT(second_of_pair(a), 0);  // the worker's trials were the accepted ones at times
+  EXPECT_GT(accepted_with_halvings(a, 1), 0);  // the worker's trials were the accepted ones at times
   EXPECT_LT(a.accepted_steps.size(), static_cast<std::size_t>(a.iterations));  // and failures
 }
 
@@ -268,14 +270,8 @@ TEST(TrialPairs, InterleavedGiveTheOneAtATimeSolveBitForBit) {
   const IlqgResult a = solve_ilqg(dynamics, problem, test::zero_controls(), one_at_a_time);
   const IlqgResult b = solve_ilqg(dynamics, problem, test::zero_controls(), interleaved);
   expect_identical(b, a);
-  int firsts = 0, seconds = 0;
-  for (const AcceptedStep& s : a.accepted_steps) {
-    const long halvings = std::lround(-std::log2(s.alpha));
-    firsts += halvings % 2 == 1;
-    seconds += halvings > 0 && halvings % 2 == 0;
-  }
-  EXPECT_GT(firsts, 0);
-  EXPECT_GT(seconds, 0);
+  EXPECT_GT(accepted_with_halvings(a, 1), 0);  // a pair's first
+  EXPECT_GT(accepted_with_halvings(a, 0), 0);  // a pair's second
   EXPECT_LT(a.accepted_steps.size(), static_cast<std::size_t>(a.iterations));  // failed searches too
 }
 
