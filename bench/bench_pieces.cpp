@@ -90,6 +90,31 @@ void BM_Rollout(benchmark::State& state, Backend b) {
                                        benchmark::Counter::kInvert);
 }
 
+// Two rollouts of 150 analytic steps from different controls, one after the other or
+// stepped knot by knot in turn: what the line search's interleaved trial pairs save
+// (each rollout is a chain of dependent steps; two chains overlap in the core).
+void BM_RolloutPair(benchmark::State& state, bool interleaved) {
+  auto dynamics = make_dynamics(Backend::kAnalytic);
+  const OptimalControlProblem problem = paper_problem(1, ActuatorSet::kHybrid);
+  const std::vector<Control> ca(kHorizon, kU), cb(kHorizon, Control(0.5, 0.1, 0.3));
+  std::vector<State> a(kHorizon + 1), b(kHorizon + 1);
+  for (auto _ : state) {
+    a[0] = b[0] = problem.x0;
+    if (interleaved) {
+      for (int k = 0; k < kHorizon; ++k) {
+        a[k + 1] = dynamics->step_at(k, a[k], ca[k]);
+        b[k + 1] = dynamics->step_at(k, b[k], cb[k]);
+      }
+    } else {
+      for (int k = 0; k < kHorizon; ++k) a[k + 1] = dynamics->step_at(k, a[k], ca[k]);
+      for (int k = 0; k < kHorizon; ++k) b[k + 1] = dynamics->step_at(k, b[k], cb[k]);
+    }
+    benchmark::DoNotOptimize(a.data());
+    benchmark::DoNotOptimize(b.data());
+    benchmark::ClobberMemory();
+  }
+}
+
 // A_k, B_k along a 150-step trajectory: what the solver's derivative phase does.
 void BM_LinearizeTrajectory(benchmark::State& state, Backend b) {
   auto dynamics = make_dynamics(b);
@@ -143,6 +168,8 @@ const bool registered = [] {
     add(("BM_Step/" + n).c_str(), BM_Step, b);
     add(("BM_Linearize/" + n).c_str(), BM_Linearize, b);
   }
+  add("BM_RolloutPair/one_after_the_other", BM_RolloutPair, false)->Unit(benchmark::kMicrosecond);
+  add("BM_RolloutPair/interleaved", BM_RolloutPair, true)->Unit(benchmark::kMicrosecond);
   add("BM_MjStepRaw", BM_MjStepRaw, false);
   add("BM_MjStepRaw/nocontact", BM_MjStepRaw, true);
   add("BM_MjdTransitionFDRaw", BM_MjdTransitionFDRaw, false, true);
