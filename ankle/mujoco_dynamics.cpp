@@ -4,6 +4,17 @@
 #include "model/mjcf_layout.h"
 
 namespace has {
+namespace {
+
+// check_ankle_model admits only tendons that draw the strings: no limit, stiffness,
+// damping or friction loss, no actuator or equality on them. Yet mj_tendon wraps each
+// round the pulley at every step, 40 % of one (docs/benchmarks.md). An empty path
+// makes mj_tendon skip it; the buffer's layout stays, so mj_copyModel still works.
+void drop_tendon_paths(mjModel* m) {
+  for (int t = 0; t < m->ntendon; ++t) m->tendon_num[t] = 0;
+}
+
+}  // namespace
 
 MujocoDynamics::MujocoDynamics(const mjModel* model, double dt) {
   install_actuator_callbacks(model);  // checks the model first
@@ -13,6 +24,7 @@ MujocoDynamics::MujocoDynamics(const mjModel* model, double dt) {
   // The ankle has no contacts (check_ankle_model); skipping collision detection over
   // its display geoms saves about a third of each step.
   model_->opt.disableflags |= mjDSBL_CONTACT;
+  drop_tendon_paths(model_.get());
   data_.reset(mj_makeData(model_.get()));
 }
 

@@ -5,7 +5,8 @@
 // copies can run on other threads. In that copy the timestep is the plan's dt and
 // control clamping is off: the solver keeps controls in their box itself, and finite
 // differences at a bound (vv = 0 is common) must see both sides of it. Contacts are
-// disabled there too (the ankle has none).
+// disabled there too (the ankle has none), and the display-only tendons have empty
+// paths, so no step computes them.
 #pragma once
 
 #include <mujoco/mujoco.h>

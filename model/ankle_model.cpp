@@ -86,8 +86,9 @@ std::string check_structure(const mjModel* m) {
   if (m->opt.density != 0.0 || m->opt.viscosity != 0.0)
     return "the model must have no medium density or viscosity";
   for (int t = 0; t < m->ntendon; ++t) {
-    if (m->tendon_limited[t] || m->tendon_stiffness[t] != 0.0 || m->tendon_damping[t] != 0.0)
-      return "tendons are for display only: no limits, stiffness or damping";
+    if (m->tendon_limited[t] || m->tendon_stiffness[t] != 0.0 || m->tendon_damping[t] != 0.0 ||
+        m->tendon_frictionloss[t] != 0.0)
+      return "tendons are for display only: no limits, stiffness, damping or friction loss";
   }
   const bool contacts_off = m->opt.disableflags & mjDSBL_CONTACT;
   for (int g = 0; g < m->ngeom && !contacts_off; ++g) {

@@ -173,6 +173,43 @@ TEST(MujocoBackend, PlansArePolishedOnTheReferencePlantAndStayMujocos) {
   EXPECT_NEAR(problem.cost.total(replay, r.best.plan.controls), r.best.cost, 1e-12 * r.best.cost);
 }
 
+// The planning copy gives the display-only tendons empty paths, so no step computes
+// them. Against MuJoCo on a copy prepared the same way but with its tendons wrapping
+// the pulley, on the distinct plant and through every branch, a step, its finite
+// differences and a clone's step are the same bits. It would catch a tendon path that
+// was load-bearing, or the copy's other preparations (dt, unclamped controls) lost.
+TEST(MujocoBackend, DroppingTheTendonPathsChangesNoBitOfAStepOrItsDifferences) {
+  ModelPtr model = load_ankle_model(default_model_path());
+  write_plant_parameters(test::distinct_parameters(), model.get());
+  ASSERT_GT(model->ntendon, 0) << "the asset has no tendons: the test checks nothing";
+  MujocoDynamics planning(model.get(), 0.004);
+  const std::unique_ptr<DynamicsModel> clone = planning.clone_model();
+  ModelPtr with_tendons(mj_copyModel(nullptr, model.get()));
+  with_tendons->opt.timestep = 0.004;
+  with_tendons->opt.disableflags |= mjDSBL_CONTACT;
+  for (int k = 0; k < with_tendons->nu; ++k) with_tendons->actuator_ctrllimited[k] = 0;
+  DataPtr d(mj_makeData(with_tendons.get()));
+  const Control u(0.7, 1.2, -0.6);  // valve 2 outside its box: unclamped in both
+  for (const State& x : test::branch_states()) {
+    write_state(with_tendons.get(), x, d.get());
+    for (int k = 0; k < kControlDim; ++k) d->ctrl[k] = u[k];
+    d->time = 0.0;
+    Eigen::Matrix<double, kStateDim, kStateDim, Eigen::RowMajor> a;
+    Eigen::Matrix<double, kStateDim, kControlDim, Eigen::RowMajor> b;
+    mjd_transitionFD(with_tendons.get(), d.get(), 1e-6, 1, a.data(), b.data(), nullptr, nullptr);
+    mj_step(with_tendons.get(), d.get());
+    EXPECT_GT(d->ten_length[0], 0.0) << "the reference computed no tendon";
+    const State next = read_state(with_tendons.get(), d.get());
+    StateMatrix A;
+    ControlMatrix B;
+    planning.linearize(x, u, &A, &B);
+    EXPECT_EQ(planning.step(x, u), next);
+    EXPECT_EQ(clone->step(x, u), next);
+    EXPECT_EQ(A, StateMatrix(a));
+    EXPECT_EQ(B, ControlMatrix(b));
+  }
+}
+
 TEST(MujocoBackend, ControlsOutsideTheBoxAreNotClamped) {
   // Finite differences at a bound must see both sides of it: vv = -0.1 must lower
   // the pressure exactly as the (unclamped) analytic model does.

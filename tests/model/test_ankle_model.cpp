@@ -173,6 +173,16 @@ TEST(AnkleModelErrors, UnphysicalParametersAreNamed) {
             std::string::npos);
 }
 
+// The planner gives tendons empty paths (ankle/mujoco_dynamics.h), which is only
+// right while they carry no force: each way a tendon could is refused by name.
+TEST(AnkleModelErrors, TendonsThatCouldCarryForceAreRefused) {
+  for (const std::string attribute :
+       {"stiffness=\"3\"", "damping=\"0.2\"", "frictionloss=\"0.1\"", "limited=\"true\" range=\"0.1 2\""}) {
+    const std::string error = load_error(variant("<spatial name=\"string2\">", "<spatial name=\"string2\" " + attribute + ">"));
+    EXPECT_NE(error.find("tendons are for display only"), std::string::npos) << attribute << ": " << error;
+  }
+}
+
 // mju_error would print and exit the process; it throws instead, and warnings are
 // collected per thread, not printed.
 TEST(MujocoMessages, ErrorsThrowAndWarningsAreCollected) {
