@@ -6,12 +6,16 @@
 namespace has {
 namespace {
 
-// check_ankle_model admits only tendons that draw the strings: no limit, stiffness,
-// damping or friction loss, no actuator or equality on them. Yet mj_tendon wraps each
-// round the pulley at every step, 40 % of one (docs/benchmarks.md). An empty path
-// makes mj_tendon skip it; the buffer's layout stays, so mj_copyModel still works.
-void drop_tendon_paths(mjModel* m) {
+// check_ankle_model admits geoms, sites and tendons for display only: no contacts, no
+// actuator on a site or tendon, tendons without limit, stiffness, damping or friction
+// loss. Yet every step wrapped the tendons round the pulley (40 % of it) and placed
+// each geom and site (a fifth). Here an empty path makes mj_tendon skip a tendon, and
+// a geom or site "in its body's frame" is a copy of that frame. Sizes and layout stay,
+// so mj_copyModel still works. The dynamics read none of it.
+void drop_display_geometry(mjModel* m) {
   for (int t = 0; t < m->ntendon; ++t) m->tendon_num[t] = 0;
+  for (int g = 0; g < m->ngeom; ++g) m->geom_sameframe[g] = 1;
+  for (int s = 0; s < m->nsite; ++s) m->site_sameframe[s] = 1;
 }
 
 }  // namespace
@@ -23,8 +27,8 @@ MujocoDynamics::MujocoDynamics(const mjModel* model, double dt) {
   for (int k = 0; k < model_->nu; ++k) model_->actuator_ctrllimited[k] = 0;
   // The ankle has no contacts (check_ankle_model); skipping collision detection over
   // its display geoms saves about a third of each step.
-  model_->opt.disableflags |= mjDSBL_CONTACT;
-  drop_tendon_paths(model_.get());
+  model_->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_SENSOR;  // the plan reads no sensor
+  drop_display_geometry(model_.get());
   data_.reset(mj_makeData(model_.get()));
 }
 

@@ -5,8 +5,8 @@
 // copies can run on other threads. In that copy the timestep is the plan's dt and
 // control clamping is off: the solver keeps controls in their box itself, and finite
 // differences at a bound (vv = 0 is common) must see both sides of it. Contacts are
-// disabled there too (the ankle has none), and the display-only tendons have empty
-// paths, so no step computes them.
+// disabled there too (the ankle has none), and no step computes the display geometry:
+// the tendons have empty paths, and each geom and site sits in its body's frame.
 #pragma once
 
 #include <mujoco/mujoco.h>

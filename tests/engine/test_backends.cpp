@@ -173,12 +173,12 @@ TEST(MujocoBackend, PlansArePolishedOnTheReferencePlantAndStayMujocos) {
   EXPECT_NEAR(problem.cost.total(replay, r.best.plan.controls), r.best.cost, 1e-12 * r.best.cost);
 }
 
-// The planning copy gives the display-only tendons empty paths, so no step computes
-// them. Against MuJoCo on a copy prepared the same way but with its tendons wrapping
-// the pulley, on the distinct plant and through every branch, a step, its finite
-// differences and a clone's step are the same bits. It would catch a tendon path that
-// was load-bearing, or the copy's other preparations (dt, unclamped controls) lost.
-TEST(MujocoBackend, DroppingTheTendonPathsChangesNoBitOfAStepOrItsDifferences) {
+// The planning copy computes no display geometry (tendon paths, geom and site frames).
+// Against MuJoCo on a copy prepared the same way but with its geometry intact, on the
+// distinct plant and through every branch, a step, its finite differences and a
+// clone's step are the same bits. It would catch geometry the dynamics read, or the
+// copy's other preparations (dt, unclamped controls) lost.
+TEST(MujocoBackend, DroppingTheDisplayGeometryChangesNoBitOfAStepOrItsDifferences) {
   ModelPtr model = load_ankle_model(default_model_path());
   write_plant_parameters(test::distinct_parameters(), model.get());
   ASSERT_GT(model->ntendon, 0) << "the asset has no tendons: the test checks nothing";
@@ -199,6 +199,8 @@ TEST(MujocoBackend, DroppingTheTendonPathsChangesNoBitOfAStepOrItsDifferences) {
     mjd_transitionFD(with_tendons.get(), d.get(), 1e-6, 1, a.data(), b.data(), nullptr, nullptr);
     mj_step(with_tendons.get(), d.get());
     EXPECT_GT(d->ten_length[0], 0.0) << "the reference computed no tendon";
+    EXPECT_NE(d->geom_xpos[3 * (model->ngeom - 1)], d->xpos[3 * model->geom_bodyid[model->ngeom - 1]])
+        << "the reference placed the foot in its body's frame";
     const State next = read_state(with_tendons.get(), d.get());
     StateMatrix A;
     ControlMatrix B;
