@@ -33,11 +33,12 @@ void BM_Linearize(benchmark::State& state, Backend b) {
   }
 }
 
-// MuJoCo alone on a copy with MujocoDynamics' dt and no control clamping: what our
-// wrapper (state load/read) adds on top of it. The "/nocontact" variants set
-// mjDSBL_CONTACT, as MujocoDynamics does (the ankle has no contacts by design; without
-// it the collision broadphase runs over the display geoms). "/forward" is
-// mjd_transitionFD with one-sided differences.
+// MuJoCo alone on a copy with MujocoDynamics' dt and no control clamping, its display
+// geometry computed at every step: set against BM_Step and BM_Linearize, what the
+// planning copy's preparation saves net of the wrapper's state load and read. The
+// "/nocontact" variants set mjDSBL_CONTACT, as MujocoDynamics does (without it the
+// collision broadphase runs over the display geoms). "/forward" is mjd_transitionFD
+// with one-sided differences.
 struct RawMujoco {
   ModelPtr model;
   DataPtr data;
