@@ -184,24 +184,26 @@ TEST(MujocoBackend, DroppingTheDisplayGeometryChangesNoBitOfAStepOrItsDifference
   ASSERT_GT(model->ntendon, 0) << "the asset has no tendons: the test checks nothing";
   MujocoDynamics planning(model.get(), 0.004);
   const std::unique_ptr<DynamicsModel> clone = planning.clone_model();
-  ModelPtr with_tendons(mj_copyModel(nullptr, model.get()));
-  with_tendons->opt.timestep = 0.004;
-  with_tendons->opt.disableflags |= mjDSBL_CONTACT;
-  for (int k = 0; k < with_tendons->nu; ++k) with_tendons->actuator_ctrllimited[k] = 0;
-  DataPtr d(mj_makeData(with_tendons.get()));
+  ModelPtr intact(mj_copyModel(nullptr, model.get()));
+  intact->opt.timestep = 0.004;
+  intact->opt.disableflags |= mjDSBL_CONTACT;
+  for (int k = 0; k < intact->nu; ++k) intact->actuator_ctrllimited[k] = 0;
+  DataPtr d(mj_makeData(intact.get()));
+  ASSERT_GE(mj_name2id(model.get(), mjOBJ_GEOM, "foot"), 0);
   const Control u(0.7, 1.2, -0.6);  // valve 2 outside its box: unclamped in both
   for (const State& x : test::branch_states()) {
-    write_state(with_tendons.get(), x, d.get());
+    write_state(intact.get(), x, d.get());
     for (int k = 0; k < kControlDim; ++k) d->ctrl[k] = u[k];
     d->time = 0.0;
     Eigen::Matrix<double, kStateDim, kStateDim, Eigen::RowMajor> a;
     Eigen::Matrix<double, kStateDim, kControlDim, Eigen::RowMajor> b;
-    mjd_transitionFD(with_tendons.get(), d.get(), 1e-6, 1, a.data(), b.data(), nullptr, nullptr);
-    mj_step(with_tendons.get(), d.get());
+    mjd_transitionFD(intact.get(), d.get(), 1e-6, 1, a.data(), b.data(), nullptr, nullptr);
+    mj_step(intact.get(), d.get());
     EXPECT_GT(d->ten_length[0], 0.0) << "the reference computed no tendon";
-    EXPECT_NE(d->geom_xpos[3 * (model->ngeom - 1)], d->xpos[3 * model->geom_bodyid[model->ngeom - 1]])
+    const int foot = mj_name2id(model.get(), mjOBJ_GEOM, "foot");  // 0.67 from the axis, at any angle
+    EXPECT_GT(mju_dist3(d->geom_xpos + 3 * foot, d->xpos + 3 * model->geom_bodyid[foot]), 0.5)
         << "the reference placed the foot in its body's frame";
-    const State next = read_state(with_tendons.get(), d.get());
+    const State next = read_state(intact.get(), d.get());
     StateMatrix A;
     ControlMatrix B;
     planning.linearize(x, u, &A, &B);
