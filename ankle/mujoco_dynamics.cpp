@@ -8,11 +8,14 @@ namespace {
 
 // check_ankle_model admits geoms, sites and tendons for display only: no contacts, no
 // actuator on a site or tendon, tendons without limit, stiffness, damping or friction
-// loss. Yet every step wrapped the tendons round the pulley (40 % of it) and placed
-// each geom and site (a fifth). Here an empty path makes mj_tendon skip a tendon, and
-// a geom or site "in its body's frame" is a copy of that frame. Sizes and layout stay,
-// so mj_copyModel still works. The dynamics read none of it.
-void drop_display_geometry(mjModel* m) {
+// loss. So the planning copy skips what only the view needs (docs/benchmarks.md):
+// collision detection over the display geoms (a third of a step); of the step that
+// remained, the tendons' wrap round the pulley (40 %), by an empty path, and placing
+// each geom and site (a fifth), by putting it in its body's frame, where placing is a
+// copy; and the sensors, which the plan never reads. Sizes and layout stay, so mj_copyModel still
+// works. The dynamics read none of it.
+void skip_display_work(mjModel* m) {
+  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_SENSOR;
   for (int t = 0; t < m->ntendon; ++t) m->tendon_num[t] = 0;
   for (int g = 0; g < m->ngeom; ++g) m->geom_sameframe[g] = 1;
   for (int s = 0; s < m->nsite; ++s) m->site_sameframe[s] = 1;
@@ -25,10 +28,7 @@ MujocoDynamics::MujocoDynamics(const mjModel* model, double dt) {
   model_.reset(mj_copyModel(nullptr, model));
   model_->opt.timestep = dt;
   for (int k = 0; k < model_->nu; ++k) model_->actuator_ctrllimited[k] = 0;
-  // The ankle has no contacts (check_ankle_model); skipping collision detection over
-  // its display geoms saves about a third of each step.
-  model_->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_SENSOR;  // the plan reads no sensor
-  drop_display_geometry(model_.get());
+  skip_display_work(model_.get());
   data_.reset(mj_makeData(model_.get()));
 }
 
