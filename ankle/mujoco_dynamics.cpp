@@ -10,7 +10,7 @@ namespace {
 // actuator on a site or tendon, tendons without limit, stiffness, damping or friction
 // loss. So the planning copy skips what only the view needs (docs/benchmarks.md):
 // collision detection over the display geoms (a third of a step); of the step that
-// remained, the tendons' wrap round the pulley (40 %), by an empty path, and placing
+// remained, the tendons' wrap round the pulley (39 %), by an empty path, and placing
 // each geom and site (a fifth), by putting it in its body's frame, where placing is a
 // copy; and the sensors, which the plan never reads. Sizes and layout stay, so mj_copyModel still
 // works. The dynamics read none of it.
