@@ -12,6 +12,8 @@ units = {}
 for path in sorted(glob.glob(f"{sys.argv[1]}/*.json")):
     side = "before" if "_before_" in path else "after"
     for b in json.load(open(path))["benchmarks"]:
+        if b.get("run_type") == "aggregate":  # mean, median, ... of repetitions: the runs are here
+            continue
         times[b["name"]][side].append(b["real_time"])
         units[b["name"]] = b["time_unit"]
 print("| benchmark | before | after | after / before |")
